@@ -1,0 +1,3 @@
+# The command-line tool that runs the whole job on a mesh file.
+add_executable(patch_layout patch_layout/patch_layout.cpp)
+target_link_libraries(patch_layout PRIVATE CGAL::Surface_mesh_patch_layout)

@@ -1,0 +1,81 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Command line of the patch_layout tool.
+
+#ifndef PATCH_LAYOUT_TOOL_OPTIONS_H
+#define PATCH_LAYOUT_TOOL_OPTIONS_H
+
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+// Thrown for a command line the tool cannot take: it exits with code 2.
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct Tool_options
+{
+  std::string input;
+  std::string output_ply;     // -o
+  std::string report_json;    // --report
+  std::string curvature_ply;  // --curvature
+  std::optional<double> ball_radius; // --curvature-radius
+  bool help = false;
+};
+
+inline const char* usage_text()
+{
+  return
+    "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curvature CURV.ply]\n"
+    "                    [--curvature-radius R] [--help]\n"
+    "\n"
+    "Computes the patch layout of the triangle mesh INPUT (OFF, OBJ, PLY or STL).\n"
+    "\n"
+    "  -o OUTPUT.ply           the mesh with its per-face results\n"
+    "  --report REPORT.json    counts, parameters and timings as JSON\n"
+    "  --curvature CURV.ply    the mesh with per-vertex k_max, k_min, dmin_x, dmin_y, dmin_z\n"
+    "  --curvature-radius R    radius of the curvature ball (default: 2 x mean edge length)\n"
+    "  --help                  this text\n"
+    "\n"
+    "Exit status: 0 on success, 1 for input that cannot be processed, 2 for bad arguments.\n";
+}
+
+inline double parse_positive_number(const std::string& flag, const std::string& text)
+{
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if(text.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0))
+    throw Usage_error(flag + " expects a positive number, got '" + text + "'");
+  return x;
+}
+
+inline Tool_options parse_tool_options(int argc, char** argv)
+{
+  Tool_options o;
+  auto need_value = [&](int& i) -> std::string
+  {
+    if(i + 1 >= argc) throw Usage_error(std::string(argv[i]) + " expects a value");
+    return argv[++i];
+  };
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if(a == "--help" || a == "-h") o.help = true;
+    else if(a == "-o" || a == "--output") o.output_ply = need_value(i);
+    else if(a == "--report") o.report_json = need_value(i);
+    else if(a == "--curvature") o.curvature_ply = need_value(i);
+    else if(a == "--curvature-radius") o.ball_radius = parse_positive_number(a, need_value(i));
+    else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
+    else if(o.input.empty()) o.input = a;
+    else throw Usage_error("more than one input file: '" + o.input + "' and '" + a + "'");
+  }
+  if(!o.help && o.input.empty()) throw Usage_error("no input file");
+  return o;
+}
+
+#endif

@@ -1,0 +1,30 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Extends CGAL's list of named parameters with those of Surface_mesh_patch_layout.
+//
+// CGAL's <CGAL/Named_function_parameters.h> includes this X-macro list three times
+// (tags, chaining members, free functions). Because this package's `include/`
+// directory is searched before the system one, this file is found first; it pulls
+// in CGAL's own list with `#include_next` and appends the package's parameters, so
+// that `CGAL::parameters::flatness_threshold(0.1).vertex_point_map(vpm)` works in
+// any order and passes through to any CGAL function.
+//
+// No include guard: this is an X-macro list, meant to be included several times.
+
+#include_next <CGAL/STL_Extension/internal/parameters_interface.h>
+
+// principal curvatures
+CGAL_add_named_parameter(ball_radius_t, ball_radius, ball_radius)
+// feature graph
+CGAL_add_named_parameter(flatness_threshold_t, flatness_threshold, flatness_threshold)
+CGAL_add_named_parameter(stability_threshold_t, stability_threshold, stability_threshold)
+CGAL_add_named_parameter(minimum_region_area_t, minimum_region_area, minimum_region_area)
+// feature curve smoothing
+CGAL_add_named_parameter(number_of_smoothing_steps_t, number_of_smoothing_steps, number_of_smoothing_steps)
+CGAL_add_named_parameter(smoothing_step_size_t, smoothing_step_size, smoothing_step_size)
+// patch layout
+CGAL_add_named_parameter(convolution_support_t, convolution_support, convolution_support)
+CGAL_add_named_parameter(node_split_angle_t, node_split_angle, node_split_angle)
+// parallelism (CGAL::Sequential_tag, CGAL::Parallel_tag or CGAL::Parallel_if_available_tag)
+CGAL_add_named_parameter(concurrency_tag_t, concurrency_tag, concurrency_tag)

@@ -1,0 +1,458 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 1 of the pipeline (paper §3.1): principal curvatures and directions per vertex,
+// estimated with the normal-cycle curvature tensor of Cohen-Steiner and Morvan (no
+// fitting), and their average per face.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_PRINCIPAL_CURVATURES_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_PRINCIPAL_CURVATURES_H
+
+#include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/tags.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+The principal curvatures and directions at a point of a surface.
+
+Curvatures are signed: with outward-oriented faces, a convex part has positive
+curvature. They are ordered by magnitude, `abs(k_max) >= abs(k_min)`, as in the paper:
+`k_max` is the curvature across a fillet, `k_min` the one along it.
+The directions are unit vectors in the tangent plane, `d_max` orthogonal to `d_min`,
+each defined up to sign.
+
+\tparam GeomTraits a model of `Kernel`
+*/
+template <class GeomTraits>
+struct Principal_curvatures
+{
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  FT k_max = FT(0);                   ///< curvature of largest magnitude
+  FT k_min = FT(0);                   ///< curvature of smallest magnitude
+  Vector_3 d_max = Vector_3(0, 0, 0); ///< unit direction of `k_max`
+  Vector_3 d_min = Vector_3(0, 0, 0); ///< unit direction of `k_min`
+
+  /// Gaussian curvature `k_max * k_min`.
+  FT gaussian_curvature() const { return k_max * k_min; }
+  /// Mean curvature `(k_max + k_min) / 2`.
+  FT mean_curvature() const { return (k_max + k_min) / FT(2); }
+  /// `abs(k_max - k_min)`: how well the principal directions are defined (paper §3.3).
+  FT anisotropy() const { return CGAL::abs(k_max - k_min); }
+};
+
+namespace internal {
+
+// Symmetric 3x3 tensor, upper triangle.
+struct Sym3
+{
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  void add_outer(const Vec3& u, double w)
+  {
+    xx += w * u.x * u.x; xy += w * u.x * u.y; xz += w * u.x * u.z;
+    yy += w * u.y * u.y; yz += w * u.y * u.z; zz += w * u.z * u.z;
+  }
+  void add(const Sym3& o, double w)
+  {
+    xx += w * o.xx; xy += w * o.xy; xz += w * o.xz; yy += w * o.yy; yz += w * o.yz; zz += w * o.zz;
+  }
+  Vec3 apply(const Vec3& u) const
+  {
+    return Vec3(xx * u.x + xy * u.y + xz * u.z, xy * u.x + yy * u.y + yz * u.z, xz * u.x + yz * u.y + zz * u.z);
+  }
+};
+
+struct Principal_frame
+{
+  double k_max = 0, k_min = 0;
+  Vec3 d_max, d_min;
+};
+
+// Eigen-decomposition of the tensor restricted to the tangent plane of unit normal `n`.
+// For the normal-cycle tensor, the eigenvector of the eigenvalue of largest magnitude
+// is the direction of *minimal* curvature (edges along it bend most), and that
+// eigenvalue is k_max.
+inline Principal_frame principal_frame_of_normal_cycle_tensor(const Sym3& T, const Vec3& n)
+{
+  const Vec3 t1 = any_orthogonal(n), t2 = cross(n, t1);
+  const Vec3 Tt1 = T.apply(t1), Tt2 = T.apply(t2);
+  const double a = dot(t1, Tt1), b = dot(t1, Tt2), d = dot(t2, Tt2);
+  const double mean = 0.5 * (a + d), radius = std::sqrt(0.25 * (a - d) * (a - d) + b * b);
+  const double theta = 0.5 * std::atan2(2 * b, a - d);
+  const Vec3 e1 = t1 * std::cos(theta) + t2 * std::sin(theta); // eigenvalue mean + radius
+  const Vec3 e2 = cross(n, e1);                                 // eigenvalue mean - radius
+  const double l1 = mean + radius, l2 = mean - radius;
+  Principal_frame f;
+  if(std::abs(l1) >= std::abs(l2)) { f.k_max = l1; f.d_min = e1; f.k_min = l2; f.d_max = e2; }
+  else                             { f.k_max = l2; f.d_min = e2; f.k_min = l1; f.d_max = e1; }
+  return f;
+}
+
+template <class GT>
+Principal_curvatures<GT> to_principal_curvatures(const Principal_frame& f)
+{
+  typedef typename GT::Vector_3 Vector_3;
+  Principal_curvatures<GT> c;
+  c.k_max = f.k_max;
+  c.k_min = f.k_min;
+  c.d_max = Vector_3(f.d_max.x, f.d_max.y, f.d_max.z);
+  c.d_min = Vector_3(f.d_min.x, f.d_min.y, f.d_min.z);
+  return c;
+}
+
+template <class GT>
+Principal_frame to_principal_frame(const Principal_curvatures<GT>& c)
+{
+  Principal_frame f;
+  f.k_max = CGAL::to_double(c.k_max);
+  f.k_min = CGAL::to_double(c.k_min);
+  f.d_max = Vec3::from(c.d_max);
+  f.d_min = Vec3::from(c.d_min);
+  return f;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Returns the default radius of the neighbourhood over which
+`estimate_vertex_principal_curvatures()` integrates the curvature tensor: twice the mean
+edge length of `tm`. It adapts to the sampling of the mesh and to its scale; noisy meshes
+want a larger radius.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+\param tm the mesh
+\param np optional `vertex_point_map`
+*/
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+double default_curvature_ball_radius(const TriangleMesh& tm,
+                                     const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  return 2. * internal::mean_edge_length(tm, vpm);
+}
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Estimates the principal curvatures and directions at every vertex of `tm` with the
+normal-cycle curvature tensor of Cohen-Steiner and Morvan (the paper's reference [4]),
+without any fitting.
+
+Each edge `e` carries the measure \f$ \beta(e)\, |e|\, \bar e \bar e^T \f$, where `beta(e)`
+is its signed dihedral angle (positive where the surface is convex) and `ē` its unit
+direction; each face carries its area. Both measures are integrated around each vertex
+with the same smooth weight of radius about `ball_radius`, and their ratio is the
+curvature tensor `T(v)`. Restricted to the tangent plane, the eigenvector of the
+eigenvalue of largest magnitude is the direction of minimal curvature (edges along it
+bend most), that eigenvalue is `k_max`, and the other pair gives `d_max`, `k_min`.
+
+The weight is a diffusion kernel over the mesh graph: each vertex starts with half of the
+measure of its edges and a third of the area of its faces, then
+`n = max(1, round((ball_radius / h)^2))` lazy averaging steps with the neighbours spread
+them (`h` the mean edge length, so that the weight reaches about `ball_radius` on the
+surface). This follows the surface, so the other side of a thin wall never leaks in, and
+it costs `O(n)` passes over the edges, far less than gathering a ball per vertex.
+
+\tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+\tparam VertexCurvatureMap a model of `WritablePropertyMap` with
+        `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and
+        `Principal_curvatures<GT>` as value type, `GT` the geometric traits
+\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+\param tm the triangle mesh; outward-oriented faces give convex parts positive curvature
+\param vcm the property map that receives the curvatures of each vertex
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{a property map associating points to the vertices of `tm`}
+    \cgalParamType{a model of `ReadablePropertyMap` with `Point_3` as value type}
+    \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+  \cgalParamNEnd
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamType{a model of `Kernel`}
+    \cgalParamDefault{a \cgal Kernel deduced from the point type}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_index_map, edge_index_map, face_index_map}
+    \cgalParamDescription{index maps of the mesh elements}
+    \cgalParamType{models of `ReadablePropertyMap` to `std::size_t`}
+    \cgalParamDefault{the internal index maps, or maps built on the fly}
+  \cgalParamNEnd
+  \cgalParamNBegin{ball_radius}
+    \cgalParamDescription{radius of the neighbourhood over which the tensor is integrated.
+      Larger neighbourhoods average out noise but blur narrow features; about twice the
+      edge length suits clean meshes, three to five times for noisy scans.}
+    \cgalParamType{`double`, positive}
+    \cgalParamDefault{`default_curvature_ball_radius(tm, np)`, twice the mean edge length}
+  \cgalParamNEnd
+  \cgalParamNBegin{concurrency_tag}
+    \cgalParamDescription{runs the loops over vertices and edges in parallel with TBB; the
+      result is the same, bit for bit}
+    \cgalParamType{`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`}
+    \cgalParamDefault{`CGAL::Sequential_tag`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\throws Invalid_input if `tm` has no face, is not a triangle mesh, has a non-finite
+        coordinate, or if `ball_radius` is not positive.
+*/
+template <class TriangleMesh, class VertexCurvatureMap,
+          class NamedParameters = parameters::Default_named_parameters>
+void estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvatureMap vcm,
+                                          const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using namespace internal;
+
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  typedef typename Graph_traits::face_descriptor face_descriptor;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  check_input_mesh(tm, vpm, "estimate_vertex_principal_curvatures");
+  const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius),
+                                         default_curvature_ball_radius(tm, np));
+  if(!(radius > 0) || !std::isfinite(radius))
+    throw Invalid_input("estimate_vertex_principal_curvatures: ball_radius must be positive and finite");
+
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+
+  const std::vector<vertex_descriptor> verts(vertices(tm).begin(), vertices(tm).end());
+  const std::size_t nv = verts.size();
+  std::vector<Vec3> point(nv);
+  for(vertex_descriptor v : verts)
+    point[get(vim, v)] = Vec3::from(get(vpm, v));
+
+  std::vector<Vec3> face_normal(num_faces(tm)); // area-weighted: |n| = 2 * area
+  for(face_descriptor f : faces(tm))
+  {
+    const halfedge_descriptor h = halfedge(f, tm);
+    const Vec3& a = point[get(vim, source(h, tm))];
+    const Vec3& b = point[get(vim, target(h, tm))];
+    const Vec3& c = point[get(vim, target(next(h, tm), tm))];
+    face_normal[get(fim, f)] = cross(b - a, c - a);
+  }
+
+  // The measure of each edge, beta(e) |e| e e^T.
+  std::vector<Sym3> edge_measure(num_edges(tm));
+  for(auto e : edges(tm))
+  {
+    const halfedge_descriptor h = halfedge(e, tm);
+    const face_descriptor f1 = face(h, tm), f2 = face(opposite(h, tm), tm);
+    if(f1 == Graph_traits::null_face() || f2 == Graph_traits::null_face()) continue; // border: 0
+    const Vec3 d = point[get(vim, target(h, tm))] - point[get(vim, source(h, tm))];
+    const double len = norm(d);
+    if(len == 0) continue;
+    const Vec3 n1 = normalized(face_normal[get(fim, f1)]), n2 = normalized(face_normal[get(fim, f2)]);
+    const Vec3 u = d / len;
+    const double beta = std::atan2(dot(cross(n1, n2), u), dot(n1, n2));
+    edge_measure[get(eim, e)].add_outer(u, beta * len);
+  }
+
+  // Vertex neighbourhoods as index lists (compressed rows), and the starting measures:
+  // half of each incident edge, a third of each incident face.
+  struct Measure
+  {
+    Sym3 tensor;
+    Vec3 normal; // area-weighted
+    double area = 0;
+  };
+  std::vector<std::size_t> first(nv + 1, 0); // neighbours of vertex i: neighbor[first[i] .. first[i+1])
+  for(vertex_descriptor v : verts)
+    first[get(vim, v) + 1] = std::size_t(degree(v, tm));
+  for(std::size_t i = 0; i < nv; ++i) first[i + 1] += first[i];
+  std::vector<std::size_t> neighbor(first[nv]);
+  std::vector<Measure> measure(nv), next_measure(nv);
+  for(vertex_descriptor v : verts)
+  {
+    const std::size_t i = get(vim, v);
+    std::size_t k = first[i];
+    Measure& m = measure[i];
+    for(halfedge_descriptor h : halfedges_around_source(v, tm))
+    {
+      neighbor[k++] = get(vim, target(h, tm));
+      m.tensor.add(edge_measure[get(eim, edge(h, tm))], 0.5);
+      const face_descriptor f = face(h, tm);
+      if(f == Graph_traits::null_face()) continue;
+      m.normal += face_normal[get(fim, f)] / 3.;
+      m.area += norm(face_normal[get(fim, f)]) / 6.;
+    }
+  }
+
+  // Lazy diffusion steps: x <- x / 2 + mean of the neighbours' x / 2.
+  const double h = mean_edge_length(tm, vpm);
+  const std::size_t steps = std::max<std::size_t>(1, std::size_t(std::lround((radius / h) * (radius / h))));
+  for(std::size_t step = 0; step < steps; ++step)
+  {
+    parallel_for<Concurrency_tag>(nv, [&](std::size_t i)
+    {
+      Measure sum;
+      for(std::size_t k = first[i]; k < first[i + 1]; ++k)
+      {
+        const Measure& o = measure[neighbor[k]];
+        sum.tensor.add(o.tensor, 1.);
+        sum.normal += o.normal;
+        sum.area += o.area;
+      }
+      const std::size_t degree = first[i + 1] - first[i];
+      const double w = degree > 0 ? 0.5 / double(degree) : 0.;
+      const double self = degree > 0 ? 0.5 : 1.;
+      Measure& out = next_measure[i];
+      out.tensor = Sym3();
+      out.tensor.add(measure[i].tensor, self);
+      out.tensor.add(sum.tensor, w);
+      out.normal = measure[i].normal * self + sum.normal * w;
+      out.area = measure[i].area * self + sum.area * w;
+    });
+    measure.swap(next_measure);
+  }
+
+  std::vector<Principal_frame> result(nv);
+  parallel_for<Concurrency_tag>(nv, [&](std::size_t i)
+  {
+    const Measure& m = measure[i];
+    Vec3 n = normalized(m.normal);
+    if(squared_norm(n) == 0) n = Vec3(0, 0, 1); // degenerate (zero-area) neighbourhood
+    Principal_frame frame = principal_frame_of_normal_cycle_tensor(m.tensor, n);
+    if(m.area > 0) { frame.k_max /= m.area; frame.k_min /= m.area; }
+    else           { frame.k_max = 0; frame.k_min = 0; }
+    result[i] = frame;
+  });
+
+  for(vertex_descriptor v : verts)
+    put(vcm, v, to_principal_curvatures<GT>(result[get(vim, v)]));
+}
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Assigns to every face of `tm` the average of the principal curvatures of its three
+vertices, as the paper's §3.1 does: the curvatures are averaged, and each direction is
+averaged after flipping the vertex directions to agree in sign with the first vertex's
+(`d` and `-d` are the same direction), then projected into the plane of the face.
+`d_min` is then made orthogonal to `d_max` in that plane. If the averages end up with
+`abs(k_max) < abs(k_min)`, values and directions are swapped to keep the order.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam VertexCurvatureMap a model of `ReadablePropertyMap` from vertices to `Principal_curvatures<GT>`
+\tparam FaceCurvatureMap a model of `WritablePropertyMap` from faces to `Principal_curvatures<GT>`
+\tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+\param tm the triangle mesh
+\param vcm the vertex curvatures, as filled by `estimate_vertex_principal_curvatures()`
+\param fcm the property map that receives the face curvatures
+\param np optional `vertex_point_map` and `geom_traits`, as for `estimate_vertex_principal_curvatures()`
+*/
+template <class TriangleMesh, class VertexCurvatureMap, class FaceCurvatureMap,
+          class NamedParameters = parameters::Default_named_parameters>
+void average_principal_curvatures_per_face(const TriangleMesh& tm, VertexCurvatureMap vcm,
+                                           FaceCurvatureMap fcm,
+                                           const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using namespace internal;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  for(auto f : faces(tm))
+  {
+    const halfedge_descriptor h = halfedge(f, tm);
+    const auto v0 = source(h, tm), v1 = target(h, tm), v2 = target(next(h, tm), tm);
+    const Vec3 p0 = Vec3::from(get(vpm, v0)), p1 = Vec3::from(get(vpm, v1)), p2 = Vec3::from(get(vpm, v2));
+    const Vec3 n = normalized(cross(p1 - p0, p2 - p0));
+
+    Principal_frame c[3] = {to_principal_frame(get(vcm, v0)), to_principal_frame(get(vcm, v1)),
+                            to_principal_frame(get(vcm, v2))};
+    Principal_frame avg;
+    for(int k = 0; k < 3; ++k)
+    {
+      avg.k_max += c[k].k_max / 3.;
+      avg.k_min += c[k].k_min / 3.;
+      avg.d_max += dot(c[k].d_max, c[0].d_max) < 0 ? -c[k].d_max : c[k].d_max;
+      avg.d_min += dot(c[k].d_min, c[0].d_min) < 0 ? -c[k].d_min : c[k].d_min;
+    }
+    if(squared_norm(n) > 0)
+    {
+      Vec3 d_max = normalized(tangential(avg.d_max, n));
+      if(squared_norm(d_max) == 0) d_max = normalized(cross(n, tangential(avg.d_min, n)));
+      if(squared_norm(d_max) == 0) d_max = any_orthogonal(n);
+      Vec3 d_min = cross(n, d_max);
+      if(dot(d_min, avg.d_min) < 0) d_min = -d_min;
+      avg.d_max = d_max;
+      avg.d_min = d_min;
+    }
+    else
+    {
+      avg.d_max = normalized(avg.d_max);
+      avg.d_min = normalized(avg.d_min);
+    }
+    if(std::abs(avg.k_max) < std::abs(avg.k_min))
+    {
+      std::swap(avg.k_max, avg.k_min);
+      std::swap(avg.d_max, avg.d_min);
+    }
+    put(fcm, f, to_principal_curvatures<GT>(avg));
+  }
+}
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Convenience: `estimate_vertex_principal_curvatures()` into a temporary vertex map, then
+`average_principal_curvatures_per_face()` into `fcm`. Takes the named parameters of both.
+*/
+template <class TriangleMesh, class FaceCurvatureMap,
+          class NamedParameters = parameters::Default_named_parameters>
+void estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureMap fcm,
+                                        const NamedParameters& np = parameters::default_values())
+{
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  std::vector<Principal_curvatures<GT>> storage(num_vertices(tm));
+  const auto map = boost::make_iterator_property_map(storage.begin(), vim);
+  estimate_vertex_principal_curvatures(tm, map, np);
+  average_principal_curvatures_per_face(tm, map, fcm, np);
+}
+
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_PATCH_LAYOUT_PRINCIPAL_CURVATURES_H

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable for the library (CGAL translation units are slow to compile).
+add_executable(smpl_tests
+  test_principal_curvatures.cpp)
+target_include_directories(smpl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(smpl_tests PRIVATE CGAL::Surface_mesh_patch_layout GTest::gtest GTest::gtest_main)
+target_compile_definitions(smpl_tests PRIVATE SMPL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(smpl_tests DISCOVERY_TIMEOUT 60)
+
+# The command-line tool, run as a user runs it.
+if(SMPL_BUILD_EXAMPLES)
+  add_test(NAME tool_runs_on_shipped_part
+           COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:patch_layout> -DDATA=${PROJECT_SOURCE_DIR}/data
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tool_work -P ${CMAKE_CURRENT_SOURCE_DIR}/tool_tests.cmake)
+endif()
