@@ -6,11 +6,12 @@ gmsh's OpenCASCADE kernel, meshed, with per-triangle ground truth.
 
 For each part writes NAME.off and NAME.gt (one line per OFF face: '<B-rep surface id>
 <class>', class 0 = plane (face patch), 1 = fillet (blend between two or more planes),
-2 = node blend (any other blend)).
+2 = node blend (any other blend), 4 = blend cut open by the mesh border).
 
 Usage: /usr/bin/python3 scripts/make_parts.py OUTDIR [NAME ...]
 Needs Debian's gmsh and python3-gmsh."""
 import os
+import random
 import sys
 
 import gmsh
@@ -32,19 +33,49 @@ def box_part(dx, dy, dz, radius):
 
 def bracket_part(radius):
     def build():
-        a = gmsh.model.occ.addBox(0, 0, 0, 3, 0.8, 1.5)
-        b = gmsh.model.occ.addBox(0, 0, 0, 0.8, 2.2, 1.5)
+        a = gmsh.model.occ.addBox(0, 0, 0, 3, 1.1, 1.5)
+        b = gmsh.model.occ.addBox(0, 0, 0, 1.1, 2.4, 1.5)
         fused, _ = gmsh.model.occ.fuse([(3, a)], [(3, b)])
         gmsh.model.occ.synchronize()
         fillet_every_edge(fused[0][1], radius)
     return build
 
 
-# name: (builder, mesh size); sizes keep each file well under a megabyte
+def slot_part(radius):
+    def build():
+        block = gmsh.model.occ.addBox(0, 0, 0, 3, 1.6, 1.2)
+        slot = gmsh.model.occ.addBox(0.9, -1, 0.6, 1, 3.6, 1)
+        cut, _ = gmsh.model.occ.cut([(3, block)], [(3, slot)])
+        gmsh.model.occ.synchronize()
+        fillet_every_edge(cut[0][1], radius)
+    return build
+
+
+def tapered_part(r0, r1):
+    """A plate whose every third edge has a fillet of radius varying from r0 to r1."""
+    def build():
+        v = gmsh.model.occ.addBox(0, 0, 0, 4, 3, 0.8)
+        gmsh.model.occ.synchronize()
+        edges = [tag for _, tag in gmsh.model.getEntities(1)]
+        radii = []
+        for k, _ in enumerate(edges):
+            radii += [r0, r1] if k % 3 == 0 else [r0, r0]
+        gmsh.model.occ.fillet([v], edges, radii, removeVolume=True)
+        gmsh.model.occ.synchronize()
+    return build
+
+
+# name: (builder, mesh size, options); sizes keep each file under a megabyte.
+# Options: noise (Gaussian sigma on the vertices), open_bottom (remove the plane at the
+# lowest z, leaving blends cut open by the border: class 4, no defined answer).
 PARTS = {
-    "demo_box": (box_part(3, 2, 1.2, 0.3), 0.09),
-    "small_box": (box_part(4, 3, 2, 0.4), 0.1),
-    "small_bracket": (bracket_part(0.25), 0.07),
+    "demo_box": (box_part(3, 2, 1.2, 0.3), 0.09, {}),
+    "small_box": (box_part(4, 3, 2, 0.4), 0.1, {}),
+    "small_box_noisy": (box_part(4, 3, 2, 0.4), 0.1, {"noise": 0.008}),
+    "small_bracket": (bracket_part(0.25), 0.07, {}),
+    "small_slot": (slot_part(0.12), 0.045, {}),
+    "small_tapered": (tapered_part(0.12, 0.35), 0.05, {}),
+    "small_tray": (slot_part(0.12), 0.045, {"open_bottom": True}),
 }
 
 
@@ -65,7 +96,34 @@ def surface_classes():
     return surfaces, cls
 
 
-def write_part(outdir, name, build, size):
+def open_bottom(coords, triangles, truth, cls):
+    """Removes the faces of the lowest plane; blends it cuts open become class 4, and so
+    do node blends that touch such a blend."""
+    zmin = min(coords[2::3])
+    keep = [not (c == 0 and all(abs(coords[3 * v + 2] - zmin) < 1e-9 for v in tri))
+            for tri, (_, c) in zip(triangles, truth)]
+    triangles = [t for t, k in zip(triangles, keep) if k]
+    truth = [g for g, k in zip(truth, keep) if k]
+    edge_faces = {}
+    for i, tri in enumerate(triangles):
+        for k in range(3):
+            edge_faces.setdefault(tuple(sorted((tri[k], tri[(k + 1) % 3]))), []).append(i)
+    cut, touch = set(), {}
+    for fs in edge_faces.values():
+        if len(fs) == 1 and truth[fs[0]][1] != 0:
+            cut.add(truth[fs[0]][0])
+        elif len(fs) == 2 and truth[fs[0]][0] != truth[fs[1]][0]:
+            a, b = truth[fs[0]][0], truth[fs[1]][0]
+            touch.setdefault(a, set()).add(b)
+            touch.setdefault(b, set()).add(a)
+    for s in list(cut):
+        cut.update(t for t in touch.get(s, ()) if cls[t] == 2)
+    for s in cut:
+        cls[s] = 4
+    return triangles, [(s, cls[s]) for s, _ in truth]
+
+
+def write_part(outdir, name, build, size, options):
     gmsh.model.add(name)
     build()
     gmsh.option.setNumber("Mesh.MeshSizeMax", size)
@@ -83,19 +141,26 @@ def write_part(outdir, name, build, size):
             for k in range(0, len(nn), 3):
                 triangles.append([index[int(v)] for v in nn[k:k + 3]])
                 truth.append((s, cls[s]))
+    if options.get("open_bottom"):
+        triangles, truth = open_bottom(coords, triangles, truth, cls)
     used = sorted({v for tri in triangles for v in tri})
+    rng = random.Random(1)
+    sigma = options.get("noise", 0.0)
     remap = {v: i for i, v in enumerate(used)}
     with open(os.path.join(outdir, name + ".off"), "w") as f:
         f.write("OFF\n%d %d 0\n" % (len(used), len(triangles)))
         for v in used:
-            f.write("%.9g %.9g %.9g\n" % tuple(coords[3 * v:3 * v + 3]))
+            p = [c + (rng.gauss(0, sigma) if sigma > 0 else 0.0) for c in coords[3 * v:3 * v + 3]]
+            f.write("%.9g %.9g %.9g\n" % tuple(p))
         for tri in triangles:
             f.write("3 %d %d %d\n" % tuple(remap[v] for v in tri))
     with open(os.path.join(outdir, name + ".gt"), "w") as f:
         for s, c in truth:
             f.write("%d %d\n" % (s, c))
-    counts = [sum(1 for s in surfaces if cls[s] == c) for c in range(3)]
-    print("%s: %d triangles, %d planes, %d fillets, %d node blends" % (name, len(triangles), *counts))
+    present = {s for s, _ in truth}
+    counts = [sum(1 for s in present if cls[s] == c) for c in range(5)]
+    print("%s: %d triangles, %d planes, %d fillets, %d node blends, %d cut open" %
+          (name, len(triangles), counts[0], counts[1], counts[2], counts[4]))
     gmsh.model.remove()
 
 
@@ -106,8 +171,8 @@ def main():
     gmsh.initialize()
     gmsh.option.setNumber("General.Terminal", 0)
     for name in names:
-        build, size = PARTS[name]
-        write_part(outdir, name, build, size)
+        build, size, options = PARTS[name]
+        write_part(outdir, name, build, size, options)
     gmsh.finalize()
 
 

@@ -28,3 +28,5 @@ CGAL_add_named_parameter(convolution_support_t, convolution_support, convolution
 CGAL_add_named_parameter(node_split_angle_t, node_split_angle, node_split_angle)
 // parallelism (CGAL::Sequential_tag, CGAL::Parallel_tag or CGAL::Parallel_if_available_tag)
 CGAL_add_named_parameter(concurrency_tag_t, concurrency_tag, concurrency_tag)
+// caller-provided face curvatures (face -> Principal_curvatures) for the feature graph
+CGAL_add_named_parameter(face_curvature_map_t, face_curvature_map, face_curvature_map)

@@ -1,0 +1,366 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 4 of the pipeline (paper §3.3, end): the feature graph of a partition of the
+// mesh into regions, its nodes, its feature edges and its regions' boundary cycles; and
+// the one call that runs steps 1 to 4.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_FEATURE_GRAPH_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_FEATURE_GRAPH_H
+
+#include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/region_growing.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+The feature graph of a partition of a triangle mesh into regions (paper §2, §3.3): its
+nodes, its edges and its regions (the faces of the graph).
+
+- A *node* is a mesh vertex where more than two regions meet, or where a region
+  boundary reaches the mesh border (more precisely: a vertex with three or more incident
+  region-boundary mesh edges, or a border vertex with at least one).
+- An *edge* is a maximal chain of mesh halfedges between two regions, from node to node;
+  a boundary with no node on it is a closed edge (a loop). Two regions may share several
+  edges. Chains along the mesh border are *border edges*, with no right region.
+- A *region* knows its initial (flat) faces and its boundary cycles, one per boundary
+  component (a region with holes has several), as sequences of edge uses.
+
+Indices into `nodes`, `edges` and `regions` identify the elements; `Feature_graph::none`
+stands for a missing one. Region indices are those of the face-to-region map filled
+along with the graph.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+*/
+template <class TriangleMesh>
+class Feature_graph
+{
+public:
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  typedef typename Graph_traits::face_descriptor face_descriptor;
+
+  /// Stands for no node, no region.
+  static constexpr std::size_t none = no_region;
+
+  /// A node of the graph.
+  struct Node
+  {
+    vertex_descriptor vertex;           ///< the mesh vertex
+    bool on_border = false;             ///< whether it is on the mesh border
+    std::vector<std::size_t> edges;     ///< incident edges (a loop at the node appears twice)
+    std::vector<std::size_t> regions;   ///< regions around it, sorted
+  };
+
+  /// An edge of the graph: a chain of mesh halfedges.
+  struct Edge
+  {
+    /// The chain, in order; `face(h)` is in `left_region` for each halfedge `h`, and
+    /// `face(opposite(h))` in `right_region` (the null face for a border edge).
+    std::vector<halfedge_descriptor> halfedges;
+    std::size_t left_region = none;
+    std::size_t right_region = none;    ///< `none` for a border edge
+    std::size_t source_node = none;     ///< node at the source of the first halfedge, `none` if closed
+    std::size_t target_node = none;     ///< node at the target of the last halfedge, `none` if closed
+
+    bool is_closed() const { return source_node == none; }
+    bool is_border() const { return right_region == none; }
+  };
+
+  /// An edge as part of a region's boundary cycle.
+  struct Edge_use
+  {
+    std::size_t edge;
+    bool reversed; ///< traversed against the orientation of `Edge::halfedges` (the region is on its right)
+  };
+
+  /// A region of the graph (a face of the graph, `F_i` in the paper).
+  struct Region
+  {
+    std::vector<face_descriptor> initial_faces;          ///< its flat part `I_i` (empty if it has none)
+    std::size_t number_of_faces = 0;                      ///< faces of the mesh in the region
+    std::vector<std::vector<Edge_use>> boundary_cycles;   ///< with the region on their left
+  };
+
+  std::vector<Node> nodes;
+  std::vector<Edge> edges;
+  std::vector<Region> regions;
+
+  /// The flatness threshold `tau` the regions were made with (0 if the partition was given).
+  double flatness_threshold = 0;
+  /// The stability threshold `t` the regions were grown with (0 if the partition was given).
+  double stability_threshold = 0;
+
+  /// The number of edges between two regions (border edges not counted).
+  std::size_t number_of_feature_edges() const
+  {
+    return std::size_t(std::count_if(edges.begin(), edges.end(), [](const Edge& e) { return !e.is_border(); }));
+  }
+
+  /// The mesh vertices along edge `e`, from its source node to its target node (for a
+  /// closed edge, the first vertex is repeated at the end).
+  std::vector<vertex_descriptor> edge_vertices(std::size_t e, const TriangleMesh& tm) const
+  {
+    std::vector<vertex_descriptor> vs;
+    const Edge& edge = edges[e];
+    if(edge.halfedges.empty()) return vs;
+    vs.push_back(source(edge.halfedges.front(), tm));
+    for(halfedge_descriptor h : edge.halfedges) vs.push_back(target(h, tm));
+    return vs;
+  }
+};
+
+namespace internal {
+
+// Builds the graph from a complete face labelling `region` (indexed by face index).
+template <class TriangleMesh, class FaceIndexMap>
+Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceIndexMap fim,
+                                                const std::vector<std::size_t>& region, std::size_t n_regions)
+{
+  typedef Feature_graph<TriangleMesh> Graph;
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  const std::size_t none = Graph::none;
+
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm);
+
+  auto region_of_face = [&](typename GT::face_descriptor f) { return f == GT::null_face() ? none : region[get(fim, f)]; };
+  auto left = [&](halfedge_descriptor h) { return region_of_face(face(h, tm)); };
+  auto right = [&](halfedge_descriptor h) { return region_of_face(face(opposite(h, tm), tm)); };
+  // a halfedge on the boundary of the region of its face
+  auto is_boundary = [&](halfedge_descriptor h) { return face(h, tm) != GT::null_face() && left(h) != right(h); };
+  // the one of the two halfedges of a boundary edge that the graph stores
+  auto is_canonical = [&](halfedge_descriptor h) { return is_boundary(h) && (right(h) == none || left(h) < right(h)); };
+  // the boundary halfedge of the same region after h, around target(h)
+  auto next_boundary = [&](halfedge_descriptor h)
+  {
+    const std::size_t r = left(h);
+    halfedge_descriptor g = next(h, tm);
+    while(right(g) == r) g = next(opposite(g, tm), tm);
+    return g;
+  };
+
+  Graph graph;
+  graph.regions.resize(n_regions);
+  for(auto f : faces(tm)) ++graph.regions[region[get(fim, f)]].number_of_faces;
+
+  // nodes
+  std::vector<std::size_t> node_of(num_vertices(tm), none);
+  for(vertex_descriptor v : vertices(tm))
+  {
+    std::size_t boundary_edges = 0;
+    bool border = false;
+    std::vector<std::size_t> around;
+    for(halfedge_descriptor h : halfedges_around_target(v, tm))
+    {
+      const bool h_border = face(h, tm) == GT::null_face() || face(opposite(h, tm), tm) == GT::null_face();
+      border = border || h_border;
+      if(!h_border && left(h) != right(h)) ++boundary_edges;
+      if(face(h, tm) != GT::null_face()) around.push_back(left(h));
+    }
+    if(boundary_edges >= 3 || (border && boundary_edges >= 1))
+    {
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
+      node_of[get(vim, v)] = graph.nodes.size();
+      typename Graph::Node node;
+      node.vertex = v;
+      node.on_border = border;
+      node.regions = around;
+      graph.nodes.push_back(node);
+    }
+  }
+  auto node_at = [&](vertex_descriptor v) { return node_of[get(vim, v)]; };
+
+  // edges: chains of canonical boundary halfedges, from node to node, then the loops
+  std::vector<std::size_t> edge_of(num_halfedges(tm), none);
+  auto walk = [&](halfedge_descriptor start, bool closed)
+  {
+    typename Graph::Edge edge;
+    edge.left_region = left(start);
+    edge.right_region = right(start);
+    const std::size_t id = graph.edges.size();
+    halfedge_descriptor h = start;
+    for(;;)
+    {
+      edge.halfedges.push_back(h);
+      edge_of[get(him, h)] = id;
+      if(!closed && node_at(target(h, tm)) != none) break;
+      h = next_boundary(h);
+      if(closed && h == start) break;
+      if(edge.halfedges.size() > num_halfedges(tm)) // cannot happen on a valid mesh
+        throw Invalid_input("feature graph: region boundary does not close; is the mesh manifold?");
+    }
+    if(!closed)
+    {
+      edge.source_node = node_at(source(start, tm));
+      edge.target_node = node_at(target(h, tm));
+      graph.nodes[edge.source_node].edges.push_back(id);
+      graph.nodes[edge.target_node].edges.push_back(id);
+    }
+    graph.edges.push_back(edge);
+  };
+  for(halfedge_descriptor h : halfedges(tm))
+    if(is_canonical(h) && edge_of[get(him, h)] == none && node_at(source(h, tm)) != none)
+      walk(h, false);
+  for(halfedge_descriptor h : halfedges(tm))
+    if(is_canonical(h) && edge_of[get(him, h)] == none)
+      walk(h, true);
+
+  // boundary cycles of the regions
+  std::vector<char> seen(num_halfedges(tm), 0);
+  auto use_of = [&](halfedge_descriptor h) -> typename Graph::Edge_use
+  {
+    if(is_canonical(h)) return {edge_of[get(him, h)], false};
+    return {edge_of[get(him, opposite(h, tm))], true};
+  };
+  for(halfedge_descriptor h0 : halfedges(tm))
+  {
+    if(!is_boundary(h0) || seen[get(him, h0)]) continue;
+    // collect the cycle, then start it where an edge starts (at a node) if there is one
+    std::vector<halfedge_descriptor> cycle;
+    halfedge_descriptor h = h0;
+    do { seen[get(him, h)] = 1; cycle.push_back(h); h = next_boundary(h); } while(h != h0);
+    const auto start = std::find_if(cycle.begin(), cycle.end(),
+                                    [&](halfedge_descriptor g) { return node_at(source(g, tm)) != none; });
+    if(start != cycle.end()) std::rotate(cycle.begin(), start, cycle.end());
+    std::vector<typename Graph::Edge_use> uses;
+    for(halfedge_descriptor g : cycle)
+    {
+      const typename Graph::Edge_use u = use_of(g);
+      if(uses.empty() || uses.back().edge != u.edge || node_at(source(g, tm)) != none)
+        uses.push_back(u);
+    }
+    graph.regions[left(h0)].boundary_cycles.push_back(uses);
+  }
+  return graph;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Builds the feature graph of a partition of `tm` into regions, given as a face-to-region
+map with ids in `[0, n)` for every face. The partition may come from
+`grow_regions()` or from anywhere else (the paper's conclusion: any graph partitioning
+the surface can be the input of the patch layout).
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam FaceRegionMap a model of `ReadablePropertyMap` from faces to `std::size_t`
+
+\param tm the triangle mesh, manifold
+\param region the region of every face
+\param np optional `face_index_map`
+
+\throws Invalid_input if a face has no region (`no_region`)
+*/
+template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
+Feature_graph<TriangleMesh> extract_feature_graph(const TriangleMesh& tm, FaceRegionMap region,
+                                                  const NamedParameters& np = parameters::default_values())
+{
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  std::vector<std::size_t> label(num_faces(tm));
+  std::size_t n = 0;
+  for(auto f : faces(tm))
+  {
+    const std::size_t r = get(region, f);
+    if(r == no_region) throw Invalid_input("extract_feature_graph: a face has no region");
+    label[get(fim, f)] = r;
+    n = (std::max)(n, r + 1);
+  }
+  return internal::build_feature_graph(tm, fim, label, n);
+}
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Runs steps 1 to 4 of the paper's Algorithm 1 on `tm`: face curvatures (unless given),
+initial regions, two-stage region growing, and the feature graph of the regions. Fills
+`region` with the region of every face and returns the graph, whose regions know their
+initial faces. Takes the named parameters of `estimate_vertex_principal_curvatures()`,
+`detect_initial_regions()` and `grow_regions()`; the thresholds used are stored in the
+graph.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{face_curvature_map}
+    \cgalParamDescription{the face curvatures}
+    \cgalParamDefault{computed with `estimate_face_principal_curvatures()`}
+  \cgalParamNEnd
+  \cgalParamNBegin{flatness_threshold}
+    \cgalParamDescription{`tau`, see `detect_initial_regions()`}
+    \cgalParamDefault{`default_flatness_threshold()`}
+  \cgalParamNEnd
+  \cgalParamNBegin{stability_threshold}
+    \cgalParamDescription{`t`, see `grow_regions()`}
+    \cgalParamDefault{half the typical curvature of the free faces}
+  \cgalParamNEnd
+  \cgalParamNBegin{minimum_region_area}
+    \cgalParamDescription{see `detect_initial_regions()`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\throws Invalid_input for a mesh that is empty, not triangulated or has non-finite coordinates
+*/
+template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
+Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRegionMap region,
+                                                  const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  internal::check_input_mesh(tm, vpm, "compute_feature_graph");
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+
+  const std::vector<internal::Principal_frame> curv = internal::face_curvatures_of(tm, np);
+  const std::vector<double> area = internal::face_areas(tm, vpm, fim);
+  const double h = internal::mean_edge_length(tm, vpm);
+  const double tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold),
+                                      internal::otsu_flatness_threshold(curv, area, h));
+  const double min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * h * h);
+
+  std::vector<std::size_t> label;
+  const std::size_t n_initial = internal::label_flat_components(tm, fim, curv, area, tau, min_area, label);
+  std::vector<std::size_t> initial = label;
+  const double t = choose_parameter(get_parameter(np, internal_np::stability_threshold),
+                                    internal::median_stability_threshold(curv, area, label));
+  const std::size_t n = internal::grow_regions_impl(tm, fim, curv, area, internal::face_centroids(tm, vpm, fim),
+                                                    n_initial, t, label);
+
+  Feature_graph<TriangleMesh> graph = internal::build_feature_graph(tm, fim, label, n);
+  graph.flatness_threshold = tau;
+  graph.stability_threshold = t;
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(fim, f);
+    if(initial[i] != no_region) graph.regions[initial[i]].initial_faces.push_back(f);
+    put(region, f, label[i]);
+  }
+  return graph;
+}
+
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif

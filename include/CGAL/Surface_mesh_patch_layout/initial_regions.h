@@ -1,0 +1,276 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 2 of the pipeline (paper §3.2): the flat initial regions I_i, connected sets of
+// faces with |k_max| < tau, and the default of tau.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INITIAL_REGIONS_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_INITIAL_REGIONS_H
+
+#include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
+#include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+
+/// \ingroup PkgSurfaceMeshPatchLayoutRef
+/// The region id of a face that belongs to no region.
+constexpr std::size_t no_region = (std::numeric_limits<std::size_t>::max)();
+
+namespace internal {
+
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
+std::vector<double> face_areas(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
+{
+  std::vector<double> area(num_faces(tm));
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
+               c = Vec3::from(get(vpm, target(next(h, tm), tm)));
+    area[get(fim, f)] = 0.5 * norm(cross(b - a, c - a));
+  }
+  return area;
+}
+
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
+std::vector<Vec3> face_centroids(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
+{
+  std::vector<Vec3> c(num_faces(tm));
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    c[get(fim, f)] = (Vec3::from(get(vpm, source(h, tm))) + Vec3::from(get(vpm, target(h, tm))) +
+                      Vec3::from(get(vpm, target(next(h, tm), tm)))) / 3.;
+  }
+  return c;
+}
+
+// Value below which the area-weighted share `q` of `values` lies.
+inline double weighted_quantile(std::vector<std::pair<double, double>> value_weight, double q)
+{
+  if(value_weight.empty()) return 0;
+  std::sort(value_weight.begin(), value_weight.end());
+  double total = 0;
+  for(const auto& vw : value_weight) total += vw.second;
+  double acc = 0;
+  for(const auto& vw : value_weight)
+  {
+    acc += vw.second;
+    if(acc >= q * total) return vw.first;
+  }
+  return value_weight.back().first;
+}
+
+// The flatness threshold: Otsu's two-class split of the area-weighted distribution of
+// log |k_max|. Planes (zero curvature up to noise) and blends (curvature about 1/r) are
+// two clusters whatever the scale of the part, its sampling or its noise; taking the
+// logarithm makes the split independent of the scale and keeps blends of very different
+// radii in one class. Values are floored at 1e-3 of the sharpest curvature (the 99th
+// area percentile), so exact zeros do not dominate. Returns 0 (nothing is flat) when
+// the curvature does not split into two classes (a sphere), and a threshold above
+// every curvature when the part is flat everywhere.
+inline double otsu_flatness_threshold(const std::vector<Principal_frame>& curv, const std::vector<double>& area,
+                                      double mean_edge)
+{
+  std::vector<std::pair<double, double>> values;
+  values.reserve(curv.size());
+  for(std::size_t i = 0; i < curv.size(); ++i)
+    values.emplace_back(std::abs(curv[i].k_max), area[i]);
+  const double sharpest = weighted_quantile(values, 0.99);
+  // flat everywhere: no curvature above what one edge length in a million would give
+  if(!(sharpest > 1e-6 / mean_edge)) return std::numeric_limits<double>::infinity();
+
+  const double floor_value = 1e-3 * sharpest;
+  for(auto& vw : values) vw.first = std::log(std::max(vw.first, floor_value));
+  std::sort(values.begin(), values.end());
+  double w_total = 0, s_total = 0;
+  for(const auto& vw : values) { w_total += vw.second; s_total += vw.second * vw.first; }
+
+  double w0 = 0, s0 = 0, best = 0, threshold = -std::numeric_limits<double>::infinity();
+  for(std::size_t i = 0; i + 1 < values.size(); ++i)
+  {
+    w0 += values[i].second;
+    s0 += values[i].second * values[i].first;
+    if(values[i + 1].first == values[i].first) continue;
+    const double w1 = w_total - w0;
+    if(w0 <= 0 || w1 <= 0) continue;
+    const double m0 = s0 / w0, m1 = (s_total - s0) / w1;
+    const double between = w0 * w1 * (m0 - m1) * (m0 - m1);
+    if(between > best) { best = between; threshold = 0.5 * (values[i].first + values[i + 1].first); }
+  }
+  // One cluster only (e.g. a sphere or a torus): the classes must be far apart, a factor
+  // of at least 4 between their means, to be planes against blends.
+  if(!(best > 0)) return 0;
+  {
+    double wa = 0, sa = 0, wb = 0, sb = 0;
+    for(const auto& vw : values)
+      if(vw.first < threshold) { wa += vw.second; sa += vw.second * vw.first; }
+      else                     { wb += vw.second; sb += vw.second * vw.first; }
+    if(wa <= 0 || wb <= 0 || sb / wb - sa / wa < std::log(4.)) return 0;
+  }
+  return std::exp(threshold);
+}
+
+// Labels the connected components of the flat faces (|k_max| < tau, adjacent across
+// edges); components of area below `min_area` are noise and get `no_region`.
+template <class TriangleMesh, class FaceIndexMap>
+std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Principal_frame>& curv,
+                                  const std::vector<double>& area, double tau, double min_area,
+                                  std::vector<std::size_t>& label)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  const std::vector<typename GT::face_descriptor> face_of = [&] {
+    std::vector<typename GT::face_descriptor> v(num_faces(tm));
+    for(auto f : faces(tm)) v[get(fim, f)] = f;
+    return v;
+  }();
+  label.assign(num_faces(tm), no_region);
+  std::vector<char> visited(num_faces(tm), 0);
+  std::vector<std::size_t> component, stack;
+  std::size_t count = 0;
+  for(std::size_t seed = 0; seed < face_of.size(); ++seed)
+  {
+    if(visited[seed] || !(std::abs(curv[seed].k_max) < tau)) continue;
+    component.clear();
+    stack.assign(1, seed);
+    visited[seed] = 1;
+    double component_area = 0;
+    while(!stack.empty())
+    {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      component.push_back(i);
+      component_area += area[i];
+      for(auto h : halfedges_around_face(halfedge(face_of[i], tm), tm))
+      {
+        const auto g = face(opposite(h, tm), tm);
+        if(g == GT::null_face()) continue;
+        const std::size_t j = get(fim, g);
+        if(!visited[j] && std::abs(curv[j].k_max) < tau) { visited[j] = 1; stack.push_back(j); }
+      }
+    }
+    if(component_area < min_area) continue;
+    for(std::size_t i : component) label[i] = count;
+    ++count;
+  }
+  return count;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Returns the default flatness threshold `tau` of `detect_initial_regions()`.
+
+It is derived from the data, so that it needs no tuning and is independent of the scale
+of the part: the area-weighted distribution of `log |k_max|` over the faces is split into
+two classes by Otsu's method (the split that maximises the variance between the classes).
+On a CAD part these are the planes, whose curvature is zero up to noise, and the blends,
+whose curvature is about the inverse of their radius; the split falls in the gap between
+them, wherever noise puts the planes. Scaling the part by `s` divides the threshold by
+`s`. Returns 0 when the faces do not form two well separated classes (a part with no flat
+face, e.g. a sphere), and infinity when the part is flat everywhere.
+
+A user choosing `tau` by hand should take it well above the curvature noise on the
+planes and well below the curvature `1/r` of the sharpest blend to be detected, e.g.
+`0.3 / r`: a higher value ignores more noise but merges weakly curved blends into faces.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\param tm the mesh
+\param np the named parameters of `detect_initial_regions()`: `face_curvature_map`, or the
+          curvature parameters of `estimate_vertex_principal_curvatures()`
+*/
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+double default_flatness_threshold(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  internal::check_input_mesh(tm, vpm, "default_flatness_threshold");
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  return internal::otsu_flatness_threshold(internal::face_curvatures_of(tm, np), internal::face_areas(tm, vpm, fim),
+                                           internal::mean_edge_length(tm, vpm));
+}
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Detects the initial regions `I_i` of the paper's §3.2: the connected components (faces
+adjacent across an edge) of the flat faces, those with `|k_max| < tau`. Components of area
+below `minimum_region_area` are noise, not faces of the part: their faces get `no_region`.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`
+
+\param tm the triangle mesh
+\param initial_region receives, for each face, the index of its initial region in
+       `[0, n)`, or `no_region` for a face in none
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{face_curvature_map}
+    \cgalParamDescription{the face curvatures, e.g. from `estimate_face_principal_curvatures()`}
+    \cgalParamType{a model of `ReadablePropertyMap` from faces to `Principal_curvatures<GT>`}
+    \cgalParamDefault{computed on the fly with the named parameters of `estimate_vertex_principal_curvatures()`}
+  \cgalParamNEnd
+  \cgalParamNBegin{flatness_threshold}
+    \cgalParamDescription{`tau`: faces with `|k_max| < tau` are flat}
+    \cgalParamType{`double`}
+    \cgalParamDefault{`default_flatness_threshold(tm, np)`}
+  \cgalParamNEnd
+  \cgalParamNBegin{minimum_region_area}
+    \cgalParamDescription{flat components of smaller area are noise and form no region}
+    \cgalParamType{`double`}
+    \cgalParamDefault{25 times the squared mean edge length (about 60 triangles)}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_point_map, face_index_map}
+    \cgalParamDescription{as in `estimate_vertex_principal_curvatures()`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\returns the number `n` of initial regions
+\throws Invalid_input for a mesh that is empty, not triangulated or has non-finite coordinates
+*/
+template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
+std::size_t detect_initial_regions(const TriangleMesh& tm, FaceRegionMap initial_region,
+                                   const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  internal::check_input_mesh(tm, vpm, "detect_initial_regions");
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const std::vector<internal::Principal_frame> curv = internal::face_curvatures_of(tm, np);
+  const std::vector<double> area = internal::face_areas(tm, vpm, fim);
+  const double h = internal::mean_edge_length(tm, vpm);
+  const double tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold),
+                                      internal::otsu_flatness_threshold(curv, area, h));
+  const double min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * h * h);
+  std::vector<std::size_t> label;
+  const std::size_t n = internal::label_flat_components(tm, fim, curv, area, tau, min_area, label);
+  for(auto f : faces(tm)) put(initial_region, f, label[get(fim, f)]);
+  return n;
+}
+
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif

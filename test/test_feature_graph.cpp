@@ -1,0 +1,435 @@
+// The feature graph (initial regions, two-stage growing, nodes and edges) against the
+// B-rep ground truth of the shipped CAD parts, its invariants, and its documented rules
+// on synthetic cases.
+
+#include "analytic_surfaces.h"
+#include "cad_parts.h"
+
+#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+
+#include <CGAL/boost/graph/generators.h>
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace PL = CGAL::Surface_mesh_patch_layout;
+using cad::Mesh;
+typedef cad::K K;
+typedef Mesh::Face_index face_descriptor;
+typedef Mesh::Vertex_index vertex_descriptor;
+typedef Mesh::Halfedge_index halfedge_descriptor;
+typedef PL::Feature_graph<Mesh> Graph;
+
+namespace {
+
+struct Result
+{
+  Graph graph;
+  std::vector<std::size_t> region; // by face index
+};
+
+Result run(const Mesh& m)
+{
+  Result r;
+  r.region.assign(m.number_of_faces(), PL::no_region);
+  auto map = boost::make_iterator_property_map(r.region.begin(), get(boost::face_index, m));
+  r.graph = PL::compute_feature_graph(m, map);
+  return r;
+}
+
+// Every face in exactly one region, regions connected, edges separating their regions
+// and running from node to node, nodes where three regions meet or on the border,
+// boundary cycles closed.
+void expect_invariants(const Mesh& m, const Result& r)
+{
+  const Graph& g = r.graph;
+  for(face_descriptor f : m.faces()) ASSERT_LT(r.region[f], g.regions.size());
+
+  // connected regions: one flood fill per region reaches all its faces
+  std::vector<char> seen(m.number_of_faces(), 0);
+  std::vector<std::size_t> fills(g.regions.size(), 0);
+  for(face_descriptor f : m.faces())
+  {
+    if(seen[f]) continue;
+    ++fills[r.region[f]];
+    std::vector<face_descriptor> stack(1, f);
+    seen[f] = 1;
+    while(!stack.empty())
+    {
+      const face_descriptor x = stack.back();
+      stack.pop_back();
+      for(halfedge_descriptor h : halfedges_around_face(m.halfedge(x), m))
+      {
+        const face_descriptor y = m.face(m.opposite(h));
+        if(y != Mesh::null_face() && !seen[y] && r.region[y] == r.region[x]) { seen[y] = 1; stack.push_back(y); }
+      }
+    }
+  }
+  for(std::size_t i = 0; i < fills.size(); ++i) EXPECT_EQ(fills[i], 1u) << "region " << i << " is not connected";
+
+  for(std::size_t e = 0; e < g.edges.size(); ++e)
+  {
+    const Graph::Edge& edge = g.edges[e];
+    ASSERT_FALSE(edge.halfedges.empty());
+    for(std::size_t k = 0; k < edge.halfedges.size(); ++k)
+    {
+      const halfedge_descriptor h = edge.halfedges[k];
+      ASSERT_EQ(r.region[m.face(h)], edge.left_region);
+      const face_descriptor o = m.face(m.opposite(h));
+      if(edge.is_border()) ASSERT_EQ(o, Mesh::null_face());
+      else { ASSERT_NE(o, Mesh::null_face()); ASSERT_EQ(r.region[o], edge.right_region); }
+      if(k > 0) ASSERT_EQ(m.source(h), m.target(edge.halfedges[k - 1]));
+    }
+    if(edge.is_closed())
+      EXPECT_EQ(m.target(edge.halfedges.back()), m.source(edge.halfedges.front()));
+    else
+    {
+      EXPECT_EQ(g.nodes[edge.source_node].vertex, m.source(edge.halfedges.front()));
+      EXPECT_EQ(g.nodes[edge.target_node].vertex, m.target(edge.halfedges.back()));
+    }
+  }
+  for(const Graph::Node& n : g.nodes)
+    EXPECT_TRUE(n.regions.size() >= 3 || n.on_border) << "node with " << n.regions.size() << " regions";
+
+  for(std::size_t i = 0; i < g.regions.size(); ++i)
+  {
+    for(const auto& cycle : g.regions[i].boundary_cycles)
+    {
+      ASSERT_FALSE(cycle.empty());
+      auto first_vertex = [&](const Graph::Edge_use& u) {
+        const Graph::Edge& e = g.edges[u.edge];
+        return u.reversed ? m.target(e.halfedges.back()) : m.source(e.halfedges.front());
+      };
+      auto last_vertex = [&](const Graph::Edge_use& u) {
+        const Graph::Edge& e = g.edges[u.edge];
+        return u.reversed ? m.source(e.halfedges.front()) : m.target(e.halfedges.back());
+      };
+      for(std::size_t k = 0; k < cycle.size(); ++k)
+      {
+        const Graph::Edge& e = g.edges[cycle[k].edge];
+        EXPECT_EQ(cycle[k].reversed ? e.right_region : e.left_region, i);
+        EXPECT_EQ(last_vertex(cycle[k]), first_vertex(cycle[(k + 1) % cycle.size()]));
+      }
+    }
+  }
+}
+
+// The B-rep plane each region stands for: the surface of most of its initial faces.
+std::vector<int> plane_of_region(const cad::Part& p, const Graph& g)
+{
+  std::vector<int> plane(g.regions.size(), -1);
+  for(std::size_t i = 0; i < g.regions.size(); ++i)
+  {
+    std::map<int, std::size_t> votes;
+    for(face_descriptor f : g.regions[i].initial_faces) ++votes[p.surface[f]];
+    std::size_t best = 0;
+    for(const auto& v : votes) if(v.second > best) { best = v.second; plane[i] = v.first; }
+  }
+  return plane;
+}
+
+// Checks the graph against the B-rep: one region per plane, one feature edge per fillet
+// between the regions of the two planes it joins, one node per node blend, on it.
+void expect_matches_brep(const cad::Part& p, const Result& r)
+{
+  const Graph& g = r.graph;
+  EXPECT_EQ(g.regions.size(), p.count(cad::PLANE));
+  EXPECT_EQ(g.number_of_feature_edges(), p.count(cad::FILLET));
+  EXPECT_EQ(g.nodes.size(), p.count(cad::NODE_BLEND));
+
+  const std::vector<int> plane = plane_of_region(p, g);
+  const std::map<int, int> cls = p.class_of_surface();
+  std::set<int> planes(plane.begin(), plane.end());
+  EXPECT_EQ(planes.size(), g.regions.size()) << "two regions stand for the same plane";
+  for(std::size_t i = 0; i < plane.size(); ++i) EXPECT_EQ(cls.at(plane[i]), int(cad::PLANE));
+
+  // planes each fillet touches, from the mesh adjacency of the ground truth
+  std::map<int, std::set<int>> fillet_planes;
+  for(halfedge_descriptor h : p.mesh.halfedges())
+  {
+    const face_descriptor a = p.mesh.face(h), b = p.mesh.face(p.mesh.opposite(h));
+    if(a == Mesh::null_face() || b == Mesh::null_face()) continue;
+    if(p.brep_class[a] == cad::FILLET && p.brep_class[b] == cad::PLANE) fillet_planes[p.surface[a]].insert(p.surface[b]);
+  }
+  std::set<std::pair<int, int>> edge_planes;
+  for(const Graph::Edge& e : g.edges)
+    if(!e.is_border())
+      edge_planes.insert(std::minmax(plane[e.left_region], plane[e.right_region]));
+  for(const auto& fp : fillet_planes)
+  {
+    ASSERT_EQ(fp.second.size(), 2u) << "fillet " << fp.first;
+    const std::pair<int, int> key = std::minmax(*fp.second.begin(), *fp.second.rbegin());
+    EXPECT_TRUE(edge_planes.count(key)) << "no feature edge for fillet " << fp.first;
+  }
+  // each node near a node blend (within three mean edge lengths of one of its faces),
+  // and no two nodes nearest to the same blend
+  double h = 0;
+  for(auto e : p.mesh.edges()) h += std::sqrt(CGAL::squared_distance(p.mesh.point(p.mesh.source(p.mesh.halfedge(e))),
+                                                                   p.mesh.point(p.mesh.target(p.mesh.halfedge(e)))));
+  h /= double(p.mesh.number_of_edges());
+  std::set<int> blends_with_node;
+  for(const Graph::Node& n : g.nodes)
+  {
+    double best = std::numeric_limits<double>::infinity();
+    int nearest = -1;
+    for(face_descriptor f : p.mesh.faces())
+    {
+      if(p.brep_class[f] != cad::NODE_BLEND) continue;
+      for(vertex_descriptor v : vertices_around_face(p.mesh.halfedge(f), p.mesh))
+      {
+        const double d = std::sqrt(CGAL::squared_distance(p.mesh.point(v), p.mesh.point(n.vertex)));
+        if(d < best) { best = d; nearest = p.surface[f]; }
+      }
+    }
+    EXPECT_LT(best, 3 * h) << "node " << n.vertex << " is not near a node blend";
+    EXPECT_TRUE(blends_with_node.insert(nearest).second) << "two nodes at node blend " << nearest;
+  }
+  EXPECT_EQ(blends_with_node.size(), p.count(cad::NODE_BLEND));
+}
+
+} // namespace
+
+class FeatureGraphOnPart : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FeatureGraphOnPart, MatchesBrepWithDefaults)
+{
+  const cad::Part p = cad::load(GetParam());
+  const Result r = run(p.mesh);
+  expect_invariants(p.mesh, r);
+  expect_matches_brep(p, r);
+}
+
+// The parts can be replaced at compile time, e.g. to run the same checks on other data.
+#ifndef SMPL_FEATURE_GRAPH_PARTS
+#define SMPL_FEATURE_GRAPH_PARTS "small_box", "small_box_noisy", "small_bracket", "small_slot", "small_tapered", "demo_box"
+#endif
+INSTANTIATE_TEST_SUITE_P(Parts, FeatureGraphOnPart, ::testing::Values(SMPL_FEATURE_GRAPH_PARTS));
+
+TEST(FeatureGraph, OpenTrayHasOneRegionPerPlaneAndBorderEdges)
+{
+  // The blends cut open by the border have no defined answer. What we decide: every
+  // remaining plane is one region, every uncut fillet a feature edge, and a cut-open
+  // blend is either split between its planes' regions or (where the cut leaves a
+  // boundary between two regions) an edge that ends on a border node.
+  const cad::Part p = cad::load("small_tray");
+  const Result r = run(p.mesh);
+  expect_invariants(p.mesh, r);
+  EXPECT_EQ(r.graph.regions.size(), p.count(cad::PLANE));
+  EXPECT_GE(r.graph.number_of_feature_edges(), p.count(cad::FILLET));
+  EXPECT_LE(r.graph.number_of_feature_edges(), p.count(cad::FILLET) + p.count(cad::CUT_OPEN));
+  std::size_t border_edges = 0, border_nodes = 0;
+  for(const auto& e : r.graph.edges) border_edges += e.is_border();
+  for(const auto& n : r.graph.nodes) border_nodes += n.on_border;
+  EXPECT_GT(border_edges, 0u);
+  EXPECT_GT(border_nodes, 0u);
+  for(const auto& n : r.graph.nodes)
+    if(!n.on_border) EXPECT_GE(n.regions.size(), 3u);
+}
+
+TEST(FeatureGraph, ScaleInvariant)
+{
+  for(const char* name : {"small_box", "small_bracket"})
+  {
+    const cad::Part p = cad::load(name);
+    const Result ref = run(p.mesh);
+    for(double s : {1000., 0.001})
+    {
+      Mesh scaled = p.mesh;
+      for(vertex_descriptor v : scaled.vertices())
+        scaled.point(v) = CGAL::ORIGIN + (scaled.point(v) - CGAL::ORIGIN) * s;
+      const Result r = run(scaled);
+      EXPECT_EQ(r.graph.regions.size(), ref.graph.regions.size()) << name << " x" << s;
+      EXPECT_EQ(r.graph.edges.size(), ref.graph.edges.size()) << name << " x" << s;
+      EXPECT_EQ(r.graph.nodes.size(), ref.graph.nodes.size()) << name << " x" << s;
+      EXPECT_NEAR(r.graph.flatness_threshold * s, ref.graph.flatness_threshold, 1e-6 * ref.graph.flatness_threshold);
+      std::size_t same = 0;
+      for(std::size_t i = 0; i < r.region.size(); ++i) same += (r.region[i] == ref.region[i]);
+      EXPECT_GE(double(same), 0.999 * double(r.region.size())) << name << " x" << s;
+    }
+  }
+}
+
+TEST(FeatureGraph, RobustToAddedNoise)
+{
+  // Gaussian vertex noise of 2% of the fillet radius on top of the shipped noisy box.
+  cad::Part p = cad::load("small_bracket");
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0, 0.02 * 0.25);
+  for(vertex_descriptor v : p.mesh.vertices())
+    p.mesh.point(v) = p.mesh.point(v) + K::Vector_3(noise(rng), noise(rng), noise(rng));
+  const Result r = run(p.mesh);
+  expect_invariants(p.mesh, r);
+  expect_matches_brep(p, r);
+}
+
+namespace {
+
+// A flat strip of `n` x 1 squares along x (two triangles each), with the curvature of
+// each face given by `curvature(column)`.
+struct Strip
+{
+  Mesh mesh;
+  std::vector<PL::Principal_curvatures<K>> curv;
+  std::vector<std::size_t> column; // of each face
+};
+
+template <class Curvature>
+Strip make_strip(std::size_t n, const Curvature& curvature)
+{
+  Strip s;
+  CGAL::make_grid(n, 1, s.mesh, [](std::size_t i, std::size_t j) { return K::Point_3(double(i), double(j), 0); }, true);
+  for(face_descriptor f : s.mesh.faces())
+  {
+    double x = 0;
+    for(vertex_descriptor v : vertices_around_face(s.mesh.halfedge(f), s.mesh)) x += s.mesh.point(v).x() / 3;
+    s.column.push_back(std::size_t(x));
+    s.curv.push_back(curvature(std::size_t(x)));
+  }
+  return s;
+}
+
+PL::Principal_curvatures<K> frame(double k_max, double k_min)
+{
+  PL::Principal_curvatures<K> c;
+  c.k_max = k_max; c.k_min = k_min; c.d_max = K::Vector_3(1, 0, 0); c.d_min = K::Vector_3(0, 1, 0);
+  return c;
+}
+
+std::vector<std::size_t> regions_of(const Strip& s, double tau, double t)
+{
+  std::vector<std::size_t> region(s.mesh.number_of_faces());
+  auto fcm = boost::make_iterator_property_map(s.curv.begin(), get(boost::face_index, s.mesh));
+  auto map = boost::make_iterator_property_map(region.begin(), get(boost::face_index, s.mesh));
+  PL::compute_feature_graph(s.mesh, map, CGAL::parameters::face_curvature_map(fcm).flatness_threshold(tau)
+                                           .stability_threshold(t).minimum_region_area(0.5));
+  return region;
+}
+
+} // namespace
+
+TEST(RegionGrowing, StableStageSplitsAtTheRidgeOfKmax)
+{
+  // flat | stable faces whose |k_max| peaks at column 7 | flat: the two regions meet there
+  const Strip s = make_strip(12, [](std::size_t c) {
+    if(c == 0 || c == 11) return frame(0, 0);
+    return frame(3 - std::abs(double(c) - 7) * 0.5, 0); // anisotropy >= t everywhere
+  });
+  const std::vector<std::size_t> r = regions_of(s, 0.25, 0.3);
+  const std::size_t left = r[0];
+  for(std::size_t i = 0; i < r.size(); ++i)
+  {
+    if(s.column[i] < 7) EXPECT_EQ(r[i], left) << "column " << s.column[i];
+    if(s.column[i] > 7) EXPECT_NE(r[i], left) << "column " << s.column[i];
+  }
+}
+
+TEST(RegionGrowing, UnstableStageSplitsAtTheRidgeOfGaussianCurvature)
+{
+  // flat | unstable faces (k_max = k_min) whose |K_G| peaks at column 3 | flat
+  const Strip s = make_strip(12, [](std::size_t c) {
+    if(c == 0 || c == 11) return frame(0, 0);
+    const double k = 2 - std::abs(double(c) - 3) * 0.25;
+    return frame(k, k);
+  });
+  const std::vector<std::size_t> r = regions_of(s, 0.2, 1.0);
+  for(std::size_t i = 0; i < r.size(); ++i)
+  {
+    if(s.column[i] < 3) EXPECT_EQ(r[i], r[0]);
+    if(s.column[i] > 3) EXPECT_NE(r[i], r[0]);
+  }
+}
+
+TEST(RegionGrowing, StableFacesBehindUnstableOnesAreReached)
+{
+  // flat | unstable | stable: the stable faces are reached only through unstable ones
+  const Strip s = make_strip(9, [](std::size_t c) {
+    if(c < 3) return frame(0, 0);
+    if(c < 6) return frame(2, 2);
+    return frame(3, 0);
+  });
+  const std::vector<std::size_t> r = regions_of(s, 0.5, 1.0);
+  for(std::size_t x : r) EXPECT_EQ(x, 0u);
+}
+
+TEST(RegionGrowing, ComponentWithoutFlatFaceIsOneRegion)
+{
+  // a box part and, beside it, a sphere: the sphere has no flat face
+  cad::Part p = cad::load("small_box");
+  Mesh sphere = analytic::Sphere().mesh(2000);
+  for(vertex_descriptor v : sphere.vertices()) sphere.point(v) = sphere.point(v) + K::Vector_3(10, 0, 0);
+  p.mesh.join(sphere);
+  const Result r = run(p.mesh);
+  expect_invariants(p.mesh, r);
+  ASSERT_EQ(r.graph.regions.size(), 7u);
+  EXPECT_TRUE(r.graph.regions[6].initial_faces.empty());
+  for(face_descriptor f : p.mesh.faces())
+    if(std::size_t(f) >= p.brep_class.size()) EXPECT_EQ(r.region[f], 6u);
+}
+
+TEST(RegionGrowing, NoFlatFaceAtAllGivesOneRegionPerComponent)
+{
+  const Mesh torus = analytic::Torus().mesh(5000);
+  const Result r = run(torus);
+  EXPECT_EQ(r.graph.regions.size(), 1u);
+  EXPECT_TRUE(r.graph.nodes.empty());
+  EXPECT_TRUE(r.graph.edges.empty());
+}
+
+TEST(FeatureGraph, UserPartitionWithLoopsAndBorders)
+{
+  // An open cylinder cut by a plane z = 2: two regions, one closed feature edge between
+  // them and two closed border edges; each region has two boundary cycles.
+  const Mesh m = analytic::Cylinder().mesh(4000);
+  std::vector<std::size_t> region(m.number_of_faces());
+  for(face_descriptor f : m.faces())
+    region[f] = CGAL::centroid(m.point(m.source(m.halfedge(f))), m.point(m.target(m.halfedge(f))),
+                               m.point(m.target(m.next(m.halfedge(f))))).z() < 2 ? 0 : 1;
+  const Graph g = PL::extract_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
+  Result r{g, region};
+  expect_invariants(m, r);
+  EXPECT_TRUE(g.nodes.empty());
+  ASSERT_EQ(g.edges.size(), 3u);
+  EXPECT_EQ(g.number_of_feature_edges(), 1u);
+  for(const auto& e : g.edges) EXPECT_TRUE(e.is_closed());
+  EXPECT_EQ(g.regions[0].boundary_cycles.size(), 2u);
+  EXPECT_EQ(g.regions[1].boundary_cycles.size(), 2u);
+}
+
+TEST(FeatureGraph, UserPartitionOfAGridIntoQuadrants)
+{
+  // 4 x 4 grid split into quadrants: one interior node where four regions meet, four
+  // border nodes, four feature edges, four border edges.
+  Mesh m;
+  CGAL::make_grid(4, 4, m, [](std::size_t i, std::size_t j) { return K::Point_3(double(i), double(j), 0); }, true);
+  std::vector<std::size_t> region(m.number_of_faces());
+  for(face_descriptor f : m.faces())
+  {
+    K::Point_3 c = CGAL::centroid(m.point(m.source(m.halfedge(f))), m.point(m.target(m.halfedge(f))),
+                                  m.point(m.target(m.next(m.halfedge(f)))));
+    region[f] = (c.x() < 2 ? 0 : 1) + (c.y() < 2 ? 0 : 2);
+  }
+  const Graph g = PL::extract_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
+  Result r{g, region};
+  expect_invariants(m, r);
+  EXPECT_EQ(g.nodes.size(), 5u);
+  EXPECT_EQ(g.number_of_feature_edges(), 4u);
+  EXPECT_EQ(g.edges.size(), 8u);
+  std::size_t inner = 0;
+  for(const auto& n : g.nodes) if(!n.on_border) { ++inner; EXPECT_EQ(n.regions.size(), 4u); EXPECT_EQ(n.edges.size(), 4u); }
+  EXPECT_EQ(inner, 1u);
+}
+
+TEST(FeatureGraph, PartitionMustCoverEveryFace)
+{
+  Mesh m;
+  CGAL::make_grid(2, 2, m, [](std::size_t i, std::size_t j) { return K::Point_3(double(i), double(j), 0); }, true);
+  std::vector<std::size_t> region(m.number_of_faces(), 0);
+  region[3] = PL::no_region;
+  EXPECT_THROW(PL::extract_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m))),
+               PL::Invalid_input);
+}
