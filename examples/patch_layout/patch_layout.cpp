@@ -7,6 +7,7 @@
 #include "json_writer.h"
 #include "tool_options.h"
 
+#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -14,6 +15,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -27,6 +29,7 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef Mesh::Vertex_index vertex_descriptor;
 typedef Mesh::Face_index face_descriptor;
 typedef PL::Principal_curvatures<K> Curvatures;
+typedef PL::Feature_graph<Mesh> Feature_graph;
 
 namespace {
 
@@ -103,10 +106,51 @@ Curvature_result compute_curvatures(const Mesh& mesh, const Tool_options& o)
   return r;
 }
 
+struct Feature_graph_result
+{
+  Feature_graph graph;
+  std::vector<std::size_t> region; // by face index
+};
+
+Feature_graph_result compute_regions(const Mesh& mesh, const Curvature_result& c, const Tool_options& o)
+{
+  Feature_graph_result r;
+  r.region.assign(mesh.number_of_faces(), PL::no_region);
+  auto region_map = boost::make_iterator_property_map(r.region.begin(), get(boost::face_index, mesh));
+  auto fcm = boost::make_iterator_property_map(c.face.begin(), get(boost::face_index, mesh));
+  // only the thresholds the user gave are passed: the others take the library defaults
+  auto np = CGAL::parameters::face_curvature_map(fcm);
+  if(o.tau && o.t) r.graph = PL::compute_feature_graph(mesh, region_map, np.flatness_threshold(*o.tau).stability_threshold(*o.t));
+  else if(o.tau)   r.graph = PL::compute_feature_graph(mesh, region_map, np.flatness_threshold(*o.tau));
+  else if(o.t)     r.graph = PL::compute_feature_graph(mesh, region_map, np.stability_threshold(*o.t));
+  else             r.graph = PL::compute_feature_graph(mesh, region_map, np);
+  return r;
+}
+
+// A colour per id, light and well apart for neighbouring ids (golden-ratio hues).
+CGAL::IO::Color color_of(std::size_t id, double saturation = 0.45, double value = 0.95)
+{
+  const double hue = std::fmod(0.61803398875 * double(id), 1.0) * 6;
+  const int sector = int(hue);
+  const double f = hue - sector, p = value * (1 - saturation), q = value * (1 - saturation * f),
+               t = value * (1 - saturation * (1 - f));
+  double r = value, g = t, b = p;
+  switch(sector)
+  {
+    case 1: r = q; g = value; b = p; break;
+    case 2: r = p; g = value; b = t; break;
+    case 3: r = p; g = q; b = value; break;
+    case 4: r = t; g = p; b = value; break;
+    case 5: r = value; g = p; b = q; break;
+    default: break;
+  }
+  return CGAL::IO::Color((unsigned char)(255 * r), (unsigned char)(255 * g), (unsigned char)(255 * b));
+}
+
 void write_ply(const std::string& path, const Mesh& mesh)
 {
   std::ofstream os(path, std::ios::binary);
-  if(!os || !CGAL::IO::write_PLY(os, mesh) || !os)
+  if(!os || !CGAL::IO::write_PLY(os, mesh, CGAL::parameters::use_binary_mode(true)) || !os)
     throw Input_error("cannot write '" + path + "'");
 }
 
@@ -127,21 +171,59 @@ void write_curvature_ply(const std::string& path, const Mesh& input, const Curva
   write_ply(path, out);
 }
 
-void write_result_ply(const std::string& path, const Mesh& input, const Curvature_result& c)
+void write_result_ply(const std::string& path, const Mesh& input, const Feature_graph_result& fg)
 {
   Mesh out = input;
-  auto k_max = out.add_property_map<face_descriptor, float>("f:k_max").first;
-  auto k_min = out.add_property_map<face_descriptor, float>("f:k_min").first;
+  auto region = out.add_property_map<face_descriptor, int>("f:region").first;
+  auto color = out.add_property_map<face_descriptor, CGAL::IO::Color>("f:color").first;
   for(face_descriptor f : out.faces())
   {
-    k_max[f] = float(c.face[f.idx()].k_max);
-    k_min[f] = float(c.face[f.idx()].k_min);
+    region[f] = int(fg.region[f.idx()]);
+    color[f] = color_of(fg.region[f.idx()]);
   }
   write_ply(path, out);
 }
 
+void write_point(Json_writer& j, const K::Point_3& p)
+{
+  j.begin_array().value(p.x()).value(p.y()).value(p.z()).end_array();
+}
+
+void write_feature_graph(Json_writer& j, const Mesh& mesh, const Feature_graph& g)
+{
+  std::size_t border_edges = 0;
+  for(const auto& e : g.edges) border_edges += e.is_border();
+  j.key("feature_graph").begin_object();
+  j.field("faces", (unsigned long)g.regions.size());
+  j.field("edges", (unsigned long)g.number_of_feature_edges());
+  j.field("nodes", (unsigned long)g.nodes.size());
+  j.field("border_edges", (unsigned long)border_edges);
+  j.end_object();
+}
+
+void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g)
+{
+  j.key("curves").begin_array();
+  for(std::size_t e = 0; e < g.edges.size(); ++e)
+  {
+    const Feature_graph::Edge& edge = g.edges[e];
+    j.begin_object();
+    j.field("type", edge.is_border() ? "border" : "feature");
+    j.field("edge", (unsigned long)e);
+    j.key("regions").begin_array().value((unsigned long)edge.left_region);
+    if(!edge.is_border()) j.value((unsigned long)edge.right_region);
+    j.end_array();
+    j.field("closed", edge.is_closed());
+    j.key("points").begin_array();
+    for(vertex_descriptor v : g.edge_vertices(e, mesh)) write_point(j, mesh.point(v));
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+}
+
 void write_report(const std::string& path, const Tool_options& o, const Mesh& mesh,
-                  const Curvature_result& c, const Stage_timer& timer)
+                  const Curvature_result& c, const Feature_graph_result& fg, const Stage_timer& timer)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
@@ -152,7 +234,11 @@ void write_report(const std::string& path, const Tool_options& o, const Mesh& me
   j.field("faces", (unsigned long)mesh.number_of_faces());
   j.key("parameters").begin_object();
   j.field("curvature_ball_radius", c.ball_radius);
+  j.field("flatness_threshold", fg.graph.flatness_threshold);
+  j.field("stability_threshold", fg.graph.stability_threshold);
   j.end_object();
+  write_feature_graph(j, mesh, fg.graph);
+  write_curves(j, mesh, fg.graph);
   j.key("timings_s").begin_object();
   for(const auto& st : timer.stages) j.field(st.first, st.second);
   j.field("total", timer.total());
@@ -168,13 +254,16 @@ int run(const Tool_options& o)
   Stage_timer io_timer, timer;
   const Mesh mesh = io_timer.run("read", [&] { return read_input(o.input); });
   const Curvature_result curv = timer.run("curvatures", [&] { return compute_curvatures(mesh, o); });
+  const Feature_graph_result fg = timer.run("feature_graph", [&] { return compute_regions(mesh, curv, o); });
 
   if(!o.curvature_ply.empty()) write_curvature_ply(o.curvature_ply, mesh, curv);
-  if(!o.output_ply.empty()) write_result_ply(o.output_ply, mesh, curv);
-  if(!o.report_json.empty()) write_report(o.report_json, o, mesh, curv, timer);
+  if(!o.output_ply.empty()) write_result_ply(o.output_ply, mesh, fg);
+  if(!o.report_json.empty()) write_report(o.report_json, o, mesh, curv, fg, timer);
 
   std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
-            << " faces; curvatures in " << timer.total() << " s\n";
+            << " faces\nfeature graph: " << fg.graph.regions.size() << " faces, "
+            << fg.graph.number_of_feature_edges() << " edges, " << fg.graph.nodes.size() << " nodes"
+            << "\ntime: " << timer.total() << " s\n";
   return 0;
 }
 

@@ -25,6 +25,8 @@ struct Tool_options
   std::string report_json;    // --report
   std::string curvature_ply;  // --curvature
   std::optional<double> ball_radius; // --curvature-radius
+  std::optional<double> tau;         // --tau
+  std::optional<double> t;           // --t
   bool help = false;
 };
 
@@ -32,14 +34,18 @@ inline const char* usage_text()
 {
   return
     "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curvature CURV.ply]\n"
-    "                    [--curvature-radius R] [--help]\n"
+    "                    [--tau X] [--t X] [--curvature-radius R] [--help]\n"
     "\n"
     "Computes the patch layout of the triangle mesh INPUT (OFF, OBJ, PLY or STL).\n"
     "\n"
-    "  -o OUTPUT.ply           the mesh with its per-face results\n"
+    "  -o OUTPUT.ply           the mesh with int face property 'region' and a colour per region\n"
     "  --report REPORT.json    counts, parameters and timings as JSON\n"
     "  --curvature CURV.ply    the mesh with per-vertex k_max, k_min, dmin_x, dmin_y, dmin_z\n"
-    "  --curvature-radius R    radius of the curvature ball (default: 2 x mean edge length)\n"
+    "  --tau X                 flatness threshold: faces with |k_max| < X are flat\n"
+    "                          (default: derived from the curvature distribution)\n"
+    "  --t X                   stability threshold: free faces with |k_max - k_min| < X are\n"
+    "                          unstable (default: half the typical blend curvature)\n"
+    "  --curvature-radius R    radius of the curvature neighbourhood (default: 2 x mean edge length)\n"
     "  --help                  this text\n"
     "\n"
     "Exit status: 0 on success, 1 for input that cannot be processed, 2 for bad arguments.\n";
@@ -70,6 +76,8 @@ inline Tool_options parse_tool_options(int argc, char** argv)
     else if(a == "--report") o.report_json = need_value(i);
     else if(a == "--curvature") o.curvature_ply = need_value(i);
     else if(a == "--curvature-radius") o.ball_radius = parse_positive_number(a, need_value(i));
+    else if(a == "--tau") o.tau = parse_positive_number(a, need_value(i));
+    else if(a == "--t") o.t = parse_positive_number(a, need_value(i));
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
     else if(o.input.empty()) o.input = a;
     else throw Usage_error("more than one input file: '" + o.input + "' and '" + a + "'");
