@@ -43,8 +43,8 @@ def bracket_part(radius):
 
 def slot_part(radius):
     def build():
-        block = gmsh.model.occ.addBox(0, 0, 0, 3, 1.6, 1.2)
-        slot = gmsh.model.occ.addBox(0.9, -1, 0.6, 1, 3.6, 1)
+        block = gmsh.model.occ.addBox(0, 0, 0, 3, 1.6, 1.4)
+        slot = gmsh.model.occ.addBox(0.9, -1, 0.7, 1, 3.6, 1)
         cut, _ = gmsh.model.occ.cut([(3, block)], [(3, slot)])
         gmsh.model.occ.synchronize()
         fillet_every_edge(cut[0][1], radius)
@@ -65,17 +65,18 @@ def tapered_part(r0, r1):
     return build
 
 
-# name: (builder, mesh size, options); sizes keep each file under a megabyte.
+# name: (builder, mesh size, options); the ratio of fillet radius to mesh size is that of
+# the development parts (4 to 6), the parts are small enough to keep the files small.
 # Options: noise (Gaussian sigma on the vertices), open_bottom (remove the plane at the
 # lowest z, leaving blends cut open by the border: class 4, no defined answer).
 PARTS = {
     "demo_box": (box_part(3, 2, 1.2, 0.3), 0.09, {}),
     "small_box": (box_part(4, 3, 2, 0.4), 0.1, {}),
     "small_box_noisy": (box_part(4, 3, 2, 0.4), 0.1, {"noise": 0.008}),
-    "small_bracket": (bracket_part(0.25), 0.07, {}),
-    "small_slot": (slot_part(0.12), 0.045, {}),
+    "small_bracket": (bracket_part(0.25), 0.042, {}),
+    "small_slot": (slot_part(0.15), 0.033, {}),
     "small_tapered": (tapered_part(0.12, 0.35), 0.05, {}),
-    "small_tray": (slot_part(0.12), 0.045, {"open_bottom": True}),
+    "small_tray": (slot_part(0.15), 0.045, {"open_bottom": True}),
 }
 
 
@@ -151,7 +152,7 @@ def write_part(outdir, name, build, size, options):
         f.write("OFF\n%d %d 0\n" % (len(used), len(triangles)))
         for v in used:
             p = [c + (rng.gauss(0, sigma) if sigma > 0 else 0.0) for c in coords[3 * v:3 * v + 3]]
-            f.write("%.9g %.9g %.9g\n" % tuple(p))
+            f.write("%.7g %.7g %.7g\n" % tuple(p))
         for tri in triangles:
             f.write("3 %d %d %d\n" % tuple(remap[v] for v in tri))
     with open(os.path.join(outdir, name + ".gt"), "w") as f:

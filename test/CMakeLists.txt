@@ -4,7 +4,8 @@ include(GoogleTest)
 # One test executable for the library (CGAL translation units are slow to compile).
 add_executable(smpl_tests
   test_principal_curvatures.cpp
-  test_feature_graph.cpp)
+  test_feature_graph.cpp
+  test_smooth_feature_curves.cpp)
 target_include_directories(smpl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smpl_tests PRIVATE CGAL::Surface_mesh_patch_layout GTest::gtest GTest::gtest_main)
 target_compile_definitions(smpl_tests PRIVATE SMPL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
