@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
+#include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -41,6 +42,7 @@ struct Part
   Mesh mesh;
   std::vector<Curvatures> vertex_curv, face_curv;
   std::vector<std::size_t> initial, region;
+  PL::Feature_graph<Mesh> graph;
 };
 
 auto vmap(Part& p) { return boost::make_iterator_property_map(p.vertex_curv.begin(), get(boost::vertex_index, p.mesh)); }
@@ -64,6 +66,7 @@ std::unique_ptr<Part> load(const std::string& path)
   PL::detect_initial_regions(p->mesh, rmap(p->initial, p->mesh), CGAL::parameters::face_curvature_map(fmap(*p)));
   p->region = p->initial;
   PL::grow_regions(p->mesh, rmap(p->region, p->mesh), CGAL::parameters::face_curvature_map(fmap(*p)));
+  p->graph = PL::extract_feature_graph(p->mesh, rmap(p->region, p->mesh));
   return p;
 }
 
@@ -117,6 +120,10 @@ int main(int argc, char** argv)
     register_stage("4_extract_feature_graph", p, [](Part& q) {
       auto g = PL::extract_feature_graph(q.mesh, rmap(q.region, q.mesh));
       benchmark::DoNotOptimize(g.nodes.data());
+    });
+    register_stage("5_smooth_feature_curves", p, [](Part& q) {
+      auto curves = PL::smooth_feature_curves(q.mesh, q.graph, CGAL::parameters::face_curvature_map(fmap(q)));
+      benchmark::DoNotOptimize(curves.data());
     });
     register_stage("1-4_compute_feature_graph", p, [](Part& q) {
       std::vector<std::size_t> r(q.mesh.number_of_faces());

@@ -9,6 +9,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
+#include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -30,6 +31,7 @@ typedef Mesh::Vertex_index vertex_descriptor;
 typedef Mesh::Face_index face_descriptor;
 typedef PL::Principal_curvatures<K> Curvatures;
 typedef PL::Feature_graph<Mesh> Feature_graph;
+typedef PL::Feature_curve<Mesh, K::FT> Feature_curve;
 
 namespace {
 
@@ -127,6 +129,15 @@ Feature_graph_result compute_regions(const Mesh& mesh, const Curvature_result& c
   return r;
 }
 
+std::vector<Feature_curve> smooth_curves(const Mesh& mesh, const Curvature_result& c, const Feature_graph_result& fg,
+                                         const Tool_options& o)
+{
+  auto fcm = boost::make_iterator_property_map(c.face.begin(), get(boost::face_index, mesh));
+  const std::size_t steps = o.smoothing_steps ? *o.smoothing_steps : 200;
+  return PL::smooth_feature_curves(mesh, fg.graph, CGAL::parameters::face_curvature_map(fcm).number_of_smoothing_steps(steps)
+                                                     .concurrency_tag(CGAL::Parallel_if_available_tag()));
+}
+
 // A colour per id, light and well apart for neighbouring ids (golden-ratio hues).
 CGAL::IO::Color color_of(std::size_t id, double saturation = 0.45, double value = 0.95)
 {
@@ -201,29 +212,54 @@ void write_feature_graph(Json_writer& j, const Mesh& mesh, const Feature_graph& 
   j.end_object();
 }
 
-void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g)
+// One curve of the graph: its type, edge, regions and points (closed curves repeat their first point).
+void write_edge_curve(Json_writer& j, const Mesh& mesh, const Feature_graph& g, std::size_t e, const char* type,
+                      const std::vector<K::Point_3>& points, const std::vector<double>* energy)
+{
+  const Feature_graph::Edge& edge = g.edges[e];
+  j.begin_object();
+  j.field("type", type);
+  j.field("edge", (unsigned long)e);
+  j.key("regions").begin_array().value((unsigned long)edge.left_region);
+  if(!edge.is_border()) j.value((unsigned long)edge.right_region);
+  j.end_array();
+  j.field("closed", edge.is_closed());
+  if(energy)
+  {
+    j.field("energy_edge_based", energy->front());
+    j.field("energy", energy->back());
+    j.field("smoothing_steps", (unsigned long)(energy->size() - 1));
+  }
+  j.key("points").begin_array();
+  for(const K::Point_3& p : points) write_point(j, p);
+  j.end_array();
+  j.end_object();
+}
+
+void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g, const std::vector<Feature_curve>& curves,
+                  bool raw)
 {
   j.key("curves").begin_array();
   for(std::size_t e = 0; e < g.edges.size(); ++e)
   {
-    const Feature_graph::Edge& edge = g.edges[e];
-    j.begin_object();
-    j.field("type", edge.is_border() ? "border" : "feature");
-    j.field("edge", (unsigned long)e);
-    j.key("regions").begin_array().value((unsigned long)edge.left_region);
-    if(!edge.is_border()) j.value((unsigned long)edge.right_region);
-    j.end_array();
-    j.field("closed", edge.is_closed());
-    j.key("points").begin_array();
-    for(vertex_descriptor v : g.edge_vertices(e, mesh)) write_point(j, mesh.point(v));
-    j.end_array();
-    j.end_object();
+    std::vector<K::Point_3> edge_points;
+    for(vertex_descriptor v : g.edge_vertices(e, mesh)) edge_points.push_back(mesh.point(v));
+    if(g.edges[e].is_border())
+    {
+      write_edge_curve(j, mesh, g, e, "border", edge_points, nullptr);
+      continue;
+    }
+    std::vector<K::Point_3> smoothed;
+    for(const auto& l : curves[e].locations) smoothed.push_back(CGAL::Polygon_mesh_processing::construct_point(l, mesh));
+    if(curves[e].closed && !smoothed.empty()) smoothed.push_back(smoothed.front());
+    write_edge_curve(j, mesh, g, e, "feature", smoothed, &curves[e].energy);
+    if(raw) write_edge_curve(j, mesh, g, e, "feature_raw", edge_points, nullptr);
   }
   j.end_array();
 }
 
-void write_report(const std::string& path, const Tool_options& o, const Mesh& mesh,
-                  const Curvature_result& c, const Feature_graph_result& fg, const Stage_timer& timer)
+void write_report(const std::string& path, const Tool_options& o, const Mesh& mesh, const Curvature_result& c,
+                  const Feature_graph_result& fg, const std::vector<Feature_curve>& curves, const Stage_timer& timer)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
@@ -236,9 +272,10 @@ void write_report(const std::string& path, const Tool_options& o, const Mesh& me
   j.field("curvature_ball_radius", c.ball_radius);
   j.field("flatness_threshold", fg.graph.flatness_threshold);
   j.field("stability_threshold", fg.graph.stability_threshold);
+  j.field("smoothing_steps", (unsigned long)(o.smoothing_steps ? *o.smoothing_steps : 200));
   j.end_object();
   write_feature_graph(j, mesh, fg.graph);
-  write_curves(j, mesh, fg.graph);
+  write_curves(j, mesh, fg.graph, curves, o.raw_feature_curves);
   j.key("timings_s").begin_object();
   for(const auto& st : timer.stages) j.field(st.first, st.second);
   j.field("total", timer.total());
@@ -255,10 +292,11 @@ int run(const Tool_options& o)
   const Mesh mesh = io_timer.run("read", [&] { return read_input(o.input); });
   const Curvature_result curv = timer.run("curvatures", [&] { return compute_curvatures(mesh, o); });
   const Feature_graph_result fg = timer.run("feature_graph", [&] { return compute_regions(mesh, curv, o); });
+  const std::vector<Feature_curve> curves = timer.run("smoothing", [&] { return smooth_curves(mesh, curv, fg, o); });
 
   if(!o.curvature_ply.empty()) write_curvature_ply(o.curvature_ply, mesh, curv);
   if(!o.output_ply.empty()) write_result_ply(o.output_ply, mesh, fg);
-  if(!o.report_json.empty()) write_report(o.report_json, o, mesh, curv, fg, timer);
+  if(!o.report_json.empty()) write_report(o.report_json, o, mesh, curv, fg, curves, timer);
 
   std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
             << " faces\nfeature graph: " << fg.graph.regions.size() << " faces, "

@@ -27,6 +27,8 @@ struct Tool_options
   std::optional<double> ball_radius; // --curvature-radius
   std::optional<double> tau;         // --tau
   std::optional<double> t;           // --t
+  std::optional<std::size_t> smoothing_steps; // --smoothing-steps
+  bool raw_feature_curves = false;   // --raw-feature-curves
   bool help = false;
 };
 
@@ -34,7 +36,8 @@ inline const char* usage_text()
 {
   return
     "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curvature CURV.ply]\n"
-    "                    [--tau X] [--t X] [--curvature-radius R] [--help]\n"
+    "                    [--tau X] [--t X] [--smoothing-steps N] [--raw-feature-curves]\n"
+    "                    [--curvature-radius R] [--help]\n"
     "\n"
     "Computes the patch layout of the triangle mesh INPUT (OFF, OBJ, PLY or STL).\n"
     "\n"
@@ -45,6 +48,8 @@ inline const char* usage_text()
     "                          (default: derived from the curvature distribution)\n"
     "  --t X                   stability threshold: free faces with |k_max - k_min| < X are\n"
     "                          unstable (default: half the typical blend curvature)\n"
+    "  --smoothing-steps N     largest number of smoothing steps per feature curve (default 200)\n"
+    "  --raw-feature-curves    also report the edge-based feature curves, as type feature_raw\n"
     "  --curvature-radius R    radius of the curvature neighbourhood (default: 2 x mean edge length)\n"
     "  --help                  this text\n"
     "\n"
@@ -58,6 +63,15 @@ inline double parse_positive_number(const std::string& flag, const std::string& 
   if(text.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0))
     throw Usage_error(flag + " expects a positive number, got '" + text + "'");
   return x;
+}
+
+inline std::size_t parse_count(const std::string& flag, const std::string& text)
+{
+  char* end = nullptr;
+  const long long x = std::strtoll(text.c_str(), &end, 10);
+  if(text.empty() || *end != '\0' || x < 0 || x > 1000000)
+    throw Usage_error(flag + " expects a whole number from 0 to 1000000, got '" + text + "'");
+  return std::size_t(x);
 }
 
 inline Tool_options parse_tool_options(int argc, char** argv)
@@ -78,6 +92,8 @@ inline Tool_options parse_tool_options(int argc, char** argv)
     else if(a == "--curvature-radius") o.ball_radius = parse_positive_number(a, need_value(i));
     else if(a == "--tau") o.tau = parse_positive_number(a, need_value(i));
     else if(a == "--t") o.t = parse_positive_number(a, need_value(i));
+    else if(a == "--smoothing-steps") o.smoothing_steps = parse_count(a, need_value(i));
+    else if(a == "--raw-feature-curves") o.raw_feature_curves = true;
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
     else if(o.input.empty()) o.input = a;
     else throw Usage_error("more than one input file: '" + o.input + "' and '" + a + "'");
