@@ -1,0 +1,151 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The patch layout: offset nodes, layout curves and cells (paper §2).
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_PATCH_LAYOUT_CLASS_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_PATCH_LAYOUT_CLASS_H
+
+#include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
+
+#include <CGAL/Polygon_mesh_processing/locate.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+
+/// \ingroup PkgSurfaceMeshPatchLayoutRef
+/// The kind of a cell of a patch layout (paper §2).
+enum class Cell_type : unsigned char
+{
+  FACE_PATCH = 0, ///< the planar or weakly curved part of a region of the feature graph
+  FILLET = 1,     ///< the connector of two face patches along a feature edge
+  NODE_PATCH = 2  ///< the connector of the fillets around a node
+};
+
+/// \ingroup PkgSurfaceMeshPatchLayoutRef
+/// The kind of a curve of a patch layout.
+enum class Layout_curve_type : unsigned char
+{
+  OFFSET = 0, ///< between a face patch and a fillet: a feature edge shifted into a region
+  NODE = 1,   ///< between a fillet (or a face patch, at a split offset node) and a node patch
+  BORDER = 2  ///< a piece of the mesh border
+};
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+The patch layout of a triangle mesh (paper §2, §4): offset nodes, the curves between them
+(offset curves, node curves), and the cells the curves bound (face patches, fillets,
+node patches). Curves are polylines of `Face_location`s, on the mesh.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam FT the number type of the barycentric coordinates
+*/
+template <class TriangleMesh, class FT = double>
+struct Patch_layout
+{
+  typedef CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT> Face_location;
+  /// Stands for no element.
+  static constexpr std::size_t none = no_region;
+
+  /// Where offset curves and node curves meet (paper §4.1).
+  struct Offset_node
+  {
+    std::size_t node = none;   ///< the feature-graph node it belongs to
+    std::size_t region = none; ///< the region it lies in
+    std::size_t edge = none;   ///< for one half of a split offset node, the edge whose offset curve ends here
+    Face_location location;
+  };
+
+  /// A curve of the layout.
+  struct Curve
+  {
+    Layout_curve_type type = Layout_curve_type::OFFSET;
+    std::size_t edge = none;   ///< OFFSET and BORDER: the feature-graph edge; NODE: the edge it crosses (none at a split)
+    std::size_t side = 0;      ///< OFFSET: 0 into the left region of the edge, 1 into the right one
+    std::size_t region = none; ///< OFFSET: the region it lies in
+    std::size_t node = none;   ///< NODE: the node it surrounds
+    std::size_t start = none;  ///< offset node at its first vertex (none for a closed curve)
+    std::size_t end = none;    ///< offset node at its last vertex (none for a closed curve)
+    bool closed = false;       ///< a loop; its first vertex is not repeated
+    std::vector<Face_location> locations;
+    /// OFFSET: the distance function along the feature curve before and after the
+    /// convolution (paper §4.2); undefined values are NaN in `raw_distance`.
+    std::vector<double> raw_distance, distance;
+  };
+
+  /// A curve traversed forwards or backwards as part of a cell boundary.
+  struct Curve_use
+  {
+    std::size_t curve;
+    bool reversed;
+  };
+
+  /// A cell of the layout: its type, what it stands for, and its boundary cycles.
+  struct Cell
+  {
+    Cell_type type = Cell_type::FACE_PATCH;
+    std::size_t source = none;                      ///< the region, edge or node of the feature graph
+    std::vector<std::vector<Curve_use>> boundary;   ///< closed cycles of curves
+  };
+
+  std::vector<Offset_node> offset_nodes;
+  std::vector<Curve> curves;
+  std::vector<Cell> cells;
+  /// Feature edges that got no fillet, their offset nodes coinciding (very short edges).
+  std::vector<std::size_t> edges_not_offset;
+
+  std::size_t number_of_cells(Cell_type t) const
+  {
+    return std::size_t(std::count_if(cells.begin(), cells.end(), [t](const Cell& c) { return c.type == t; }));
+  }
+};
+
+namespace internal {
+
+// Chains `uses` (curves with start and end offset nodes) into closed cycles, each
+// curve once, reversing curves where needed. Returns false if they do not close.
+template <class Layout>
+bool chain_into_cycles(const Layout& layout, std::vector<std::size_t> curve_ids,
+                       std::vector<std::vector<typename Layout::Curve_use>>& cycles)
+{
+  typedef typename Layout::Curve_use Use;
+  std::vector<char> used(curve_ids.size(), 0);
+  bool ok = true;
+  for(std::size_t s = 0; s < curve_ids.size(); ++s)
+  {
+    if(used[s]) continue;
+    used[s] = 1;
+    const auto& first = layout.curves[curve_ids[s]];
+    std::vector<Use> cycle(1, Use{curve_ids[s], false});
+    if(first.closed) { cycles.push_back(cycle); continue; }
+    const std::size_t start = first.start;
+    std::size_t at = first.end;
+    while(at != start)
+    {
+      bool found = false;
+      for(std::size_t k = 0; k < curve_ids.size() && !found; ++k)
+      {
+        if(used[k]) continue;
+        const auto& c = layout.curves[curve_ids[k]];
+        if(c.closed) continue;
+        if(c.start == at) { used[k] = 1; cycle.push_back(Use{curve_ids[k], false}); at = c.end; found = true; }
+        else if(c.end == at) { used[k] = 1; cycle.push_back(Use{curve_ids[k], true}); at = c.start; found = true; }
+      }
+      if(!found) { ok = false; break; }
+    }
+    cycles.push_back(cycle);
+  }
+  return ok;
+}
+
+} // namespace internal
+
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,720 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The construction of a patch layout from a feature graph (paper §4): offset nodes,
+// distance functions and offset curves, node curves, cells. Used by
+// compute_patch_layout() in patch_layout.h, which documents the method.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_LAYOUT_BUILDER_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_LAYOUT_BUILDER_H
+
+#include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/straightest_geodesic.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/surface_projection.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
+#include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <queue>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+namespace internal {
+
+// Smooths `d` (samples at uniform spacing over [a, b]) by convolution with a hat of
+// half-width `half_width` samples, after extending it by point mirroring at both ends
+// (d(a - x) = 2 d(a) - d(a + x)), which keeps the end values; periodic if `closed`.
+inline std::vector<double> convolve_with_hat(const std::vector<double>& d, double half_width, bool closed)
+{
+  const long n = long(d.size());
+  if(n < 3 || !(half_width > 0)) return d;
+  long w = std::max(1L, long(std::ceil(half_width)));
+  if(!closed) w = std::min(w, n - 1); // one mirror image on each side suffices
+  auto value = [&](long k) -> double {
+    if(closed) return d[std::size_t(((k % n) + n) % n)];
+    if(k < 0) return 2 * d[0] - d[std::size_t(-k)];
+    if(k >= n) return 2 * d[std::size_t(n - 1)] - d[std::size_t(2 * (n - 1) - k)];
+    return d[std::size_t(k)];
+  };
+  std::vector<double> out(d.size());
+  for(long i = 0; i < n; ++i)
+  {
+    double s = 0, ws = 0;
+    for(long j = -w; j <= w; ++j)
+    {
+      const double weight = 1 - std::abs(double(j)) / (double(w) + 1);
+      s += weight * value(i + j);
+      ws += weight;
+    }
+    out[std::size_t(i)] = s / ws;
+  }
+  if(!closed) { out.front() = d.front(); out.back() = d.back(); } // equal by symmetry; exact here
+  return out;
+}
+
+template <class TriangleMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap, class GT, class FT>
+class Layout_builder
+{
+public:
+  typedef Patch_layout<TriangleMesh, FT> Layout;
+  typedef typename Layout::Face_location Face_location;
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  typedef typename Graph_traits::face_descriptor face_descriptor;
+  typedef Feature_graph<TriangleMesh> Graph;
+  typedef Feature_curve<TriangleMesh, FT> Curve_in;
+  static constexpr std::size_t none = Layout::none;
+
+  Layout_builder(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim, const Graph& graph,
+                 const std::vector<Curve_in>& feature_curves, const std::vector<Principal_frame>& face_curvature,
+                 double support, double split_angle)
+    : tm_(tm), vpm_(vpm), vim_(vim), fim_(fim), graph_(graph), feature_curves_(feature_curves),
+      support_(support), split_angle_(split_angle), projection_(tm, vpm), walker_(tm, vpm), cutter_(tm, vpm)
+  {
+    // |k_max| per vertex (area-weighted mean of its faces), interpolated inside faces
+    vertex_k_.assign(num_vertices(tm), 0.);
+    std::vector<double> weight(num_vertices(tm), 0.);
+    for(face_descriptor f : faces(tm))
+    {
+      const double a = face_area(f);
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm), tm))
+      {
+        vertex_k_[get(vim, v)] += a * std::abs(face_curvature[get(fim, f)].k_max);
+        weight[get(vim, v)] += a;
+      }
+    }
+    for(std::size_t i = 0; i < weight.size(); ++i)
+      if(weight[i] > 0) vertex_k_[i] /= weight[i];
+    label_regions();
+    mean_edge_ = 0;
+    for(auto e : edges(tm)) mean_edge_ += distance(point(source(halfedge(e, tm), tm)), point(target(halfedge(e, tm), tm)));
+    mean_edge_ /= double(std::max<std::size_t>(1, num_edges(tm)));
+  }
+
+  template <class ConcurrencyTag>
+  Layout build()
+  {
+    blend_curvature();
+    make_offset_nodes();
+    find_splits();
+    layout_.curves.clear();
+    // offset curves: computed independently per (edge, side), then appended in order
+    std::vector<std::pair<std::size_t, std::size_t>> jobs;
+    for(std::size_t e = 0; e < graph_.edges.size(); ++e)
+      if(!graph_.edges[e].is_border())
+        for(std::size_t side = 0; side < 2; ++side) jobs.emplace_back(e, side);
+    std::vector<Offset_job> results(jobs.size());
+    parallel_for<ConcurrencyTag>(jobs.size(), [&](std::size_t j) { results[j] = offset_curve(jobs[j].first, jobs[j].second); });
+    for(Offset_job& r : results) add_offset_curve(r);
+    add_border_curves();
+    add_node_curves();
+    make_cells();
+    return layout_;
+  }
+
+private:
+  // ---- geometry helpers -------------------------------------------------------------
+  Vec3 point(vertex_descriptor v) const { return Vec3::from(get(vpm_, v)); }
+  Vec3 point(const Face_location& l) const { return walker_.point(l); }
+  double face_area(face_descriptor f) const
+  {
+    const halfedge_descriptor h = halfedge(f, tm_);
+    return 0.5 * norm(cross(point(target(h, tm_)) - point(source(h, tm_)), point(target(next(h, tm_), tm_)) - point(source(h, tm_))));
+  }
+  double k_at(const Face_location& l) const
+  {
+    const auto c = walker_.corners(l.first);
+    double k = 0;
+    for(int i = 0; i < 3; ++i) k += CGAL::to_double(l.second[i]) * vertex_k_[get(vim_, c[i])];
+    return k;
+  }
+  std::size_t region_of(face_descriptor f) const { return region_[get(fim_, f)]; }
+
+  // The region of every face, from the graph: flood fill from the faces along its edges
+  // and from the initial faces, never across a region boundary.
+  void label_regions()
+  {
+    region_.assign(num_faces(tm_), none);
+    initial_.assign(num_faces(tm_), 0);
+    std::vector<char> boundary(num_halfedges(tm_), 0);
+    const auto him = CGAL::get_initialized_halfedge_index_map(tm_);
+    std::vector<face_descriptor> stack;
+    auto seed = [&](face_descriptor f, std::size_t r) {
+      if(f == Graph_traits::null_face() || r == none || region_[get(fim_, f)] != none) return;
+      region_[get(fim_, f)] = r;
+      stack.push_back(f);
+    };
+    for(const auto& e : graph_.edges)
+      for(halfedge_descriptor h : e.halfedges)
+      {
+        boundary[get(him, h)] = boundary[get(him, opposite(h, tm_))] = 1;
+        seed(face(h, tm_), e.left_region);
+        seed(face(opposite(h, tm_), tm_), e.right_region);
+      }
+    for(std::size_t r = 0; r < graph_.regions.size(); ++r)
+      for(face_descriptor f : graph_.regions[r].initial_faces)
+      {
+        initial_[get(fim_, f)] = 1;
+        seed(f, r);
+      }
+    while(!stack.empty())
+    {
+      const face_descriptor f = stack.back();
+      stack.pop_back();
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_))
+        if(!boundary[get(him, h)]) seed(face(opposite(h, tm_), tm_), region_[get(fim_, f)]);
+    }
+  }
+
+  // ---- blend curvature per edge ------------------------------------------------------
+  void blend_curvature()
+  {
+    kappa_.assign(graph_.edges.size(), 0.);
+    for(std::size_t e = 0; e < graph_.edges.size(); ++e)
+    {
+      std::vector<double> k;
+      for(const auto& l : feature_curves_[e].locations) k.push_back(k_at(l));
+      if(k.empty()) continue;
+      std::nth_element(k.begin(), k.begin() + k.size() / 2, k.end());
+      kappa_[e] = k[k.size() / 2];
+    }
+  }
+
+  // The curvature below which region r counts as flat around node `n`: half of the
+  // smallest blend curvature around there, that of the node blend itself (at the node)
+  // or of the edges of the node that bound r.
+  double flat_threshold(std::size_t n, std::size_t r) const
+  {
+    double k = vertex_k_[get(vim_, graph_.nodes[n].vertex)];
+    for(std::size_t e : graph_.nodes[n].edges)
+    {
+      const auto& edge = graph_.edges[e];
+      if(!edge.is_border() && (edge.left_region == r || edge.right_region == r)) k = std::min(k, kappa_[e]);
+    }
+    return std::isfinite(k) ? 0.5 * k : 0.;
+  }
+
+  // whether vertex v is in the flat part of region r (threshold `flat`)
+  bool flat_vertex(vertex_descriptor v, std::size_t r, double flat) const
+  {
+    bool in_region = false, initial = false;
+    for(face_descriptor f : faces_around_target(halfedge(v, tm_), tm_))
+    {
+      if(f == Graph_traits::null_face() || region_of(f) != r) continue;
+      in_region = true;
+      initial = initial || initial_[get(fim_, f)];
+    }
+    return in_region && (initial || vertex_k_[get(vim_, v)] < flat);
+  }
+
+  Face_location location_of_vertex_in_region(vertex_descriptor v, std::size_t r) const
+  {
+    for(halfedge_descriptor h : halfedges_around_target(halfedge(v, tm_), tm_))
+    {
+      const face_descriptor f = face(h, tm_);
+      if(f == Graph_traits::null_face() || region_of(f) != r) continue;
+      Face_location l;
+      l.first = f;
+      const auto c = walker_.corners(f);
+      for(int k = 0; k < 3; ++k) l.second[k] = FT(c[k] == v ? 1 : 0);
+      return l;
+    }
+    return CGAL::Polygon_mesh_processing::locate_vertex<FT>(v, tm_);
+  }
+
+  // ---- offset nodes (§4.1) -----------------------------------------------------------
+  void make_offset_nodes()
+  {
+    layout_.offset_nodes.clear();
+    offset_node_of_.clear();
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> by_region_vertex; // coinciding ones are one
+    for(std::size_t n = 0; n < graph_.nodes.size(); ++n)
+      for(std::size_t r : graph_.nodes[n].regions)
+      {
+        const double flat = flat_threshold(n, r);
+        const vertex_descriptor w = nearest_flat_vertex(graph_.nodes[n].vertex, r, flat);
+        if(w == Graph_traits::null_vertex()) continue;
+        const auto key = std::make_pair(r, std::size_t(get(vim_, w)));
+        auto it = by_region_vertex.find(key);
+        if(it == by_region_vertex.end())
+        {
+          typename Layout::Offset_node o;
+          o.node = n;
+          o.region = r;
+          o.location = location_of_vertex_in_region(w, r);
+          it = by_region_vertex.emplace(key, layout_.offset_nodes.size()).first;
+          layout_.offset_nodes.push_back(o);
+        }
+        offset_node_of_[std::make_pair(n, r)] = it->second;
+      }
+  }
+
+  // Dijkstra on the mesh graph from v to the nearest vertex of the flat part of region r.
+  vertex_descriptor nearest_flat_vertex(vertex_descriptor v, std::size_t r, double flat) const
+  {
+    std::map<std::size_t, double> dist;
+    typedef std::pair<double, std::size_t> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    std::map<std::size_t, vertex_descriptor> vertex_of;
+    dist[get(vim_, v)] = 0;
+    vertex_of[get(vim_, v)] = v;
+    queue.emplace(0., get(vim_, v));
+    const double limit = 1e3 * mean_edge_;
+    while(!queue.empty())
+    {
+      const Entry top = queue.top();
+      queue.pop();
+      if(top.first > dist[top.second]) continue;
+      const vertex_descriptor u = vertex_of[top.second];
+      if(flat_vertex(u, r, flat)) return u;
+      if(top.first > limit) break;
+      for(halfedge_descriptor h : halfedges_around_target(halfedge(u, tm_), tm_))
+      {
+        const vertex_descriptor w = source(h, tm_);
+        const double d = top.first + distance(point(u), point(w));
+        const std::size_t iw = get(vim_, w);
+        auto it = dist.find(iw);
+        if(it == dist.end() || d < it->second)
+        {
+          dist[iw] = d;
+          vertex_of[iw] = w;
+          queue.emplace(d, iw);
+        }
+      }
+    }
+    return Graph_traits::null_vertex();
+  }
+
+  // ---- splits (§4.3, figure 7 right) -------------------------------------------------
+  // The direction in which edge e leaves node n: its feature curve's tangent where it
+  // runs in its fillet, two fillet radii from the node (or at its middle if shorter).
+  // Right at the node the three curves of a corner always meet like a Y, at 120 degrees,
+  // whatever the angle between the fillets.
+  Vec3 tangent_at_node(std::size_t e, std::size_t n) const
+  {
+    const Polyline pl = polyline_of(e);
+    if(pl.p.size() < 2 || !(pl.length() > 0)) return Vec3();
+    const double away = std::min(0.5 * pl.length(), kappa_[e] > 0 ? 2 / kappa_[e] : 0.5 * pl.length());
+    const bool at_start = graph_.edges[e].source_node == n;
+    const Vec3 t = pl.at(at_start ? away : pl.length() - away).second;
+    return at_start ? t : -t;
+  }
+
+  void find_splits()
+  {
+    split_.clear();
+    for(std::size_t n = 0; n < graph_.nodes.size(); ++n)
+      for(std::size_t r : graph_.nodes[n].regions)
+      {
+        std::vector<std::size_t> bounding;
+        for(std::size_t e : graph_.nodes[n].edges)
+        {
+          const auto& edge = graph_.edges[e];
+          if(!edge.is_border() && (edge.left_region == r || edge.right_region == r)) bounding.push_back(e);
+        }
+        if(bounding.size() != 2 || bounding[0] == bounding[1]) continue;
+        const double c = dot(tangent_at_node(bounding[0], n), tangent_at_node(bounding[1], n));
+        if(std::acos(std::max(-1., std::min(1., c))) > split_angle_) split_.insert(std::make_pair(n, r));
+      }
+  }
+  bool is_split(std::size_t n, std::size_t r) const { return split_.count(std::make_pair(n, r)) > 0; }
+
+  // ---- offset curves (§4.2) ----------------------------------------------------------
+  struct Offset_job
+  {
+    std::size_t edge = none, side = 0, region = none;
+    bool valid = false, closed = false;
+    std::size_t start = none, end = none;               // offset nodes (none at a split end)
+    bool start_split = false, end_split = false;
+    Face_location start_split_location, end_split_location; // the new offset node at a split end
+    std::vector<Face_location> locations;
+    std::vector<double> raw_distance, distance;
+  };
+
+  // Samples of the feature curve: 3D polyline with cumulative arc length.
+  struct Polyline
+  {
+    std::vector<Vec3> p;
+    std::vector<double> s;
+    bool closed = false;
+    double length() const { return s.empty() ? 0 : s.back(); }
+    // the point at arc length t, and the unit tangent there
+    std::pair<Vec3, Vec3> at(double t) const
+    {
+      const std::size_t n = p.size();
+      if(n == 1) return {p[0], Vec3()};
+      const double L = length();
+      if(closed) { t = std::fmod(t, L); if(t < 0) t += L; }
+      t = std::max(0., std::min(L, t));
+      std::size_t k = std::size_t(std::upper_bound(s.begin(), s.end(), t) - s.begin());
+      k = std::min(std::max<std::size_t>(k, 1), s.size() - 1);
+      const Vec3& a = p[(k - 1) % n];
+      const Vec3& b = p[k % n];
+      const double seg = s[k] - s[k - 1];
+      const double u = seg > 0 ? (t - s[k - 1]) / seg : 0.;
+      return {a * (1 - u) + b * u, normalized(b - a)};
+    }
+    double closest(const Vec3& q) const
+    {
+      double best = std::numeric_limits<double>::infinity(), best_t = 0;
+      const std::size_t segments = closed ? p.size() : p.size() - 1;
+      for(std::size_t k = 0; k < segments; ++k)
+      {
+        const Vec3& a = p[k];
+        const Vec3& b = p[(k + 1) % p.size()];
+        const double L2 = squared_norm(b - a);
+        const double u = L2 > 0 ? std::max(0., std::min(1., dot(q - a, b - a) / L2)) : 0.;
+        const double d = squared_distance(a + (b - a) * u, q);
+        if(d < best) { best = d; best_t = s[k] + u * (s[k + 1] - s[k]); }
+      }
+      return best_t;
+    }
+  };
+
+  Polyline polyline_of(std::size_t e) const
+  {
+    Polyline pl;
+    pl.closed = feature_curves_[e].closed;
+    for(const auto& l : feature_curves_[e].locations) pl.p.push_back(point(l));
+    pl.s.assign(1, 0.);
+    const std::size_t segments = pl.closed ? pl.p.size() : pl.p.size() - 1;
+    for(std::size_t k = 0; k < segments; ++k) pl.s.push_back(pl.s.back() + distance(pl.p[k], pl.p[(k + 1) % pl.p.size()]));
+    return pl;
+  }
+
+  // A ray from the feature curve at arc length t into the region: where it starts, and
+  // its direction (perpendicular to the curve, to its left for side 0).
+  std::pair<Face_location, Vec3> ray_start(const Polyline& pl, double t, std::size_t side) const
+  {
+    const auto pt = pl.at(t);
+    const Face_location l = projection_.project(pt.first);
+    const Vec3 n = walker_.face_normal(l.first);
+    Vec3 dir = normalized(cross(n, pt.second));
+    if(side == 1) dir = -dir;
+    return {l, dir};
+  }
+
+  // The length of the ray until it enters the flat part of region r: where |k_max| falls
+  // below half of its largest value on the way (the ray starts on the ridge of the
+  // blend, so this is the half height of its blurred curvature step: the tangency line,
+  // for a blend of any radius, variable or not), or into an initial face. NaN if it
+  // leaves the region first or never gets there.
+  double shoot(const Face_location& start, const Vec3& dir, std::size_t r, double max_length) const
+  {
+    auto in_region = [&](face_descriptor f) { return region_of(f) == r || region_of(f) == none; };
+    const auto path = walker_.walk(start, dir, max_length, in_region);
+    const auto& pts = path.points;
+    double highest = pts.empty() ? 0. : k_at(pts[0].location);
+    for(std::size_t k = 0; k + 1 < pts.size(); ++k)
+    {
+      const face_descriptor f = pts[k + 1].location.first;
+      if(region_of(f) == r && initial_[get(fim_, f)]) return pts[k + 1].length;
+      const double k0 = k_at(pts[k].location), k1 = k_at(pts[k + 1].location);
+      highest = std::max(highest, k0);
+      const double flat = 0.5 * highest;
+      if(k1 < flat && region_of(f) == r)
+      {
+        const double u = k0 > k1 ? std::max(0., std::min(1., (k0 - flat) / (k0 - k1))) : 1.;
+        return pts[k].length + u * (pts[k + 1].length - pts[k].length);
+      }
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  Face_location shoot_to(const Face_location& start, const Vec3& dir, double length) const
+  {
+    const auto path = walker_.walk(start, dir, length, [](face_descriptor) { return true; });
+    return path.points.back().location;
+  }
+
+  Offset_job offset_curve(std::size_t e, std::size_t side) const
+  {
+    const auto& edge = graph_.edges[e];
+    Offset_job job;
+    job.edge = e;
+    job.side = side;
+    job.region = side == 0 ? edge.left_region : edge.right_region;
+    job.closed = edge.is_closed();
+    const std::size_t r = job.region;
+    const Polyline pl = polyline_of(e);
+    const double L = pl.length();
+    if(pl.p.size() < 2 || !(L > 0) || !(kappa_[e] > 0)) return job;
+    const double max_ray = 6. / kappa_[e]; // several fillet radii
+    double a = 0, b = L;
+    Face_location node_a, node_b;
+    if(!job.closed)
+    {
+      auto find = [&](std::size_t n) { auto it = offset_node_of_.find(std::make_pair(n, r)); return it == offset_node_of_.end() ? none : it->second; };
+      job.start = find(edge.source_node);
+      job.end = find(edge.target_node);
+      job.start_split = is_split(edge.source_node, r);
+      job.end_split = is_split(edge.target_node, r);
+      if((!job.start_split && job.start == none) || (!job.end_split && job.end == none)) return job;
+      if(!job.start_split && !job.end_split && job.start == job.end) return job; // coinciding: not offset
+      if(!job.start_split) { node_a = layout_.offset_nodes[job.start].location; a = pl.closest(point(node_a)); }
+      if(!job.end_split) { node_b = layout_.offset_nodes[job.end].location; b = pl.closest(point(node_b)); }
+      if(!(b > a)) return job;
+    }
+    const double spacing = std::max(mean_edge_, L / 2000.);
+    const std::size_t intervals = std::max<std::size_t>(2, std::size_t(std::lround((b - a) / spacing)));
+    const std::size_t samples = job.closed ? intervals : intervals + 1;
+    const double dt = (b - a) / double(intervals);
+    std::vector<double> d(samples, std::numeric_limits<double>::quiet_NaN());
+    std::vector<std::pair<Face_location, Vec3>> starts(samples);
+    for(std::size_t k = 0; k < samples; ++k)
+    {
+      starts[k] = ray_start(pl, a + dt * double(k), side);
+      d[k] = shoot(starts[k].first, starts[k].second, r, max_ray);
+    }
+    // the ends: distance to the offset node (an arc of the fillet's radius), or at a
+    // split the first valid value from that end
+    auto arc = [&](double chord) { const double rad = 1 / kappa_[e]; return chord < 2 * rad ? 2 * rad * std::asin(chord / (2 * rad)) : chord; };
+    std::size_t first = 0, last = samples - 1;
+    if(!job.closed)
+    {
+      if(job.start_split) { while(first < samples && !std::isfinite(d[first])) ++first; }
+      else d[0] = arc(distance(pl.at(a).first, point(node_a)));
+      if(job.end_split) { while(last > first && !std::isfinite(d[last])) --last; }
+      else d[samples - 1] = arc(distance(pl.at(b).first, point(node_b)));
+      if(first >= last || !std::isfinite(d[first]) || !std::isfinite(d[last])) return job;
+    }
+    std::vector<double> dv(d.begin() + long(first), d.begin() + long(last) + 1);
+    std::vector<std::pair<Face_location, Vec3>> sv(starts.begin() + long(first), starts.begin() + long(last) + 1);
+    job.raw_distance = dv;
+    // undefined values: linear between the nearest defined ones (periodically for loops)
+    const std::size_t m = dv.size();
+    std::vector<std::size_t> defined;
+    for(std::size_t k = 0; k < m; ++k) if(std::isfinite(dv[k])) defined.push_back(k);
+    if(defined.empty()) return job;
+    for(std::size_t k = 0; k < m; ++k)
+    {
+      if(std::isfinite(dv[k])) continue;
+      auto hi = std::upper_bound(defined.begin(), defined.end(), k);
+      const bool has_hi = hi != defined.end(), has_lo = hi != defined.begin();
+      if(has_lo && has_hi) { const std::size_t i0 = *(hi - 1), i1 = *hi; dv[k] = dv[i0] + (dv[i1] - dv[i0]) * double(k - i0) / double(i1 - i0); }
+      else if(job.closed) { const std::size_t i0 = defined.back(), i1 = defined.front(); const double span = double(i1 + m - i0); const double u = double((k + m - i0) % m) / span; dv[k] = dv[i0] + (dv[i1] - dv[i0]) * u; }
+      else dv[k] = has_lo ? dv[*(hi - 1)] : dv[*hi];
+    }
+    // the convolution: support a fraction of the curve's length
+    const double length = dt * double(job.closed ? m : m - 1);
+    job.distance = convolve_with_hat(dv, 0.5 * support_ * length / dt, job.closed);
+    // the offset curve: the rays again, with the smoothed lengths
+    for(std::size_t k = 0; k < m; ++k)
+    {
+      if(!job.closed && k == 0 && !job.start_split) { job.locations.push_back(node_a); continue; }
+      if(!job.closed && k + 1 == m && !job.end_split) { job.locations.push_back(node_b); continue; }
+      job.locations.push_back(shoot_to(sv[k].first, sv[k].second, job.distance[k]));
+    }
+    if(job.start_split) job.start_split_location = job.locations.front();
+    if(job.end_split) job.end_split_location = job.locations.back();
+    job.valid = true;
+    return job;
+  }
+
+  void add_offset_curve(const Offset_job& job)
+  {
+    if(!job.valid)
+    {
+      if(!graph_.edges[job.edge].is_closed() && job.start != none && job.start == job.end) not_offset_side_[job.edge].push_back(job.side);
+      return;
+    }
+    typename Layout::Curve c;
+    c.type = Layout_curve_type::OFFSET;
+    c.edge = job.edge;
+    c.side = job.side;
+    c.region = job.region;
+    c.closed = job.closed;
+    c.locations = job.locations;
+    c.raw_distance = job.raw_distance;
+    c.distance = job.distance;
+    if(!job.closed)
+    {
+      const auto& edge = graph_.edges[job.edge];
+      c.start = job.start_split ? new_split_node(edge.source_node, job.region, job.edge, job.start_split_location) : job.start;
+      c.end = job.end_split ? new_split_node(edge.target_node, job.region, job.edge, job.end_split_location) : job.end;
+    }
+    offset_curve_of_[std::make_pair(job.edge, job.side)] = layout_.curves.size();
+    layout_.curves.push_back(c);
+  }
+
+  std::size_t new_split_node(std::size_t n, std::size_t r, std::size_t e, const Face_location& l)
+  {
+    typename Layout::Offset_node o;
+    o.node = n;
+    o.region = r;
+    o.edge = e;
+    o.location = l;
+    split_nodes_[std::make_pair(n, r)].push_back(layout_.offset_nodes.size());
+    layout_.offset_nodes.push_back(o);
+    return layout_.offset_nodes.size() - 1;
+  }
+
+  void add_border_curves()
+  {
+    for(std::size_t e = 0; e < graph_.edges.size(); ++e)
+    {
+      const auto& edge = graph_.edges[e];
+      if(!edge.is_border()) continue;
+      typename Layout::Curve c;
+      c.type = Layout_curve_type::BORDER;
+      c.edge = e;
+      c.region = edge.left_region;
+      c.closed = edge.is_closed();
+      for(vertex_descriptor v : graph_.edge_vertices(e, tm_)) c.locations.push_back(location_of_vertex_in_region(v, edge.left_region));
+      if(c.closed && !c.locations.empty()) c.locations.pop_back();
+      layout_.curves.push_back(c);
+    }
+  }
+
+  // ---- node curves (§4.3) ------------------------------------------------------------
+  std::size_t add_node_curve(std::size_t n, std::size_t e, std::size_t from, std::size_t to)
+  {
+    if(from == none || to == none || from == to) return none;
+    const Face_location& a = layout_.offset_nodes[from].location;
+    const Face_location& b = layout_.offset_nodes[to].location;
+    const Vec3 hint = walker_.face_normal(a.first) + walker_.face_normal(b.first);
+    typename Layout::Curve c;
+    c.type = Layout_curve_type::NODE;
+    c.edge = e;
+    c.node = n;
+    c.start = from;
+    c.end = to;
+    c.locations = cutter_.cut(a, b, hint);
+    if(c.locations.empty()) // the cut did not reach: the geodesic chord, projected
+      for(int k = 0; k <= 8; ++k)
+        c.locations.push_back(k == 0 ? a : (k == 8 ? b : projection_.project(point(a) + (point(b) - point(a)) * (k / 8.))));
+    layout_.curves.push_back(c);
+    return layout_.curves.size() - 1;
+  }
+
+  void add_node_curves()
+  {
+    for(std::size_t e = 0; e < graph_.edges.size(); ++e)
+    {
+      const auto& edge = graph_.edges[e];
+      if(edge.is_border() || edge.is_closed()) continue;
+      auto left = offset_curve_of_.find(std::make_pair(e, std::size_t(0)));
+      auto right = offset_curve_of_.find(std::make_pair(e, std::size_t(1)));
+      auto end_of = [&](decltype(left) it, std::size_t r, bool at_start) -> std::size_t {
+        if(it == offset_curve_of_.end()) // not offset on this side: the shared offset node
+        {
+          auto o = offset_node_of_.find(std::make_pair(at_start ? edge.source_node : edge.target_node, r));
+          return o == offset_node_of_.end() ? none : o->second;
+        }
+        const auto& c = layout_.curves[it->second];
+        return at_start ? c.start : c.end;
+      };
+      if(left == offset_curve_of_.end() && right == offset_curve_of_.end()) continue; // no fillet at all
+      // from the left offset node to the right one, at both ends
+      add_node_curve(edge.source_node, e, end_of(right, edge.right_region, true), end_of(left, edge.left_region, true));
+      add_node_curve(edge.target_node, e, end_of(left, edge.left_region, false), end_of(right, edge.right_region, false));
+    }
+    // at a split offset node, its two halves joined
+    for(const auto& s : split_nodes_)
+      if(s.second.size() == 2) add_node_curve(s.first.first, none, s.second[0], s.second[1]);
+  }
+
+  // ---- cells -------------------------------------------------------------------------
+  void make_cells()
+  {
+    layout_.cells.clear();
+    layout_.edges_not_offset.clear();
+    typedef typename Layout::Cell Cell;
+    // face patches
+    for(std::size_t r = 0; r < graph_.regions.size(); ++r)
+    {
+      std::vector<std::size_t> ids;
+      for(std::size_t i = 0; i < layout_.curves.size(); ++i)
+      {
+        const auto& c = layout_.curves[i];
+        const bool offset_in_r = (c.type != Layout_curve_type::NODE) && c.region == r;
+        const bool split_in_r = c.type == Layout_curve_type::NODE && c.edge == none &&
+                                layout_.offset_nodes[c.start].region == r;
+        if(offset_in_r || split_in_r) ids.push_back(i);
+      }
+      if(ids.empty() && graph_.regions[r].initial_faces.empty()) continue;
+      Cell cell;
+      cell.type = Cell_type::FACE_PATCH;
+      cell.source = r;
+      chain_into_cycles(layout_, ids, cell.boundary);
+      layout_.cells.push_back(cell);
+    }
+    // fillets
+    for(std::size_t e = 0; e < graph_.edges.size(); ++e)
+    {
+      if(graph_.edges[e].is_border()) continue;
+      std::vector<std::size_t> ids;
+      for(std::size_t i = 0; i < layout_.curves.size(); ++i)
+      {
+        const auto& c = layout_.curves[i];
+        if((c.type == Layout_curve_type::OFFSET || c.type == Layout_curve_type::NODE) && c.edge == e) ids.push_back(i);
+      }
+      bool offset = false;
+      for(std::size_t i : ids) offset = offset || layout_.curves[i].type == Layout_curve_type::OFFSET;
+      if(!offset) { layout_.edges_not_offset.push_back(e); continue; }
+      Cell cell;
+      cell.type = Cell_type::FILLET;
+      cell.source = e;
+      chain_into_cycles(layout_, ids, cell.boundary);
+      layout_.cells.push_back(cell);
+    }
+    // node patches: nodes joined by edges that got no fillet form one patch
+    std::vector<std::size_t> group(graph_.nodes.size());
+    std::iota(group.begin(), group.end(), std::size_t(0));
+    std::function<std::size_t(std::size_t)> find = [&](std::size_t x) { return group[x] == x ? x : group[x] = find(group[x]); };
+    for(std::size_t e : layout_.edges_not_offset)
+      if(!graph_.edges[e].is_closed()) group[find(graph_.edges[e].source_node)] = find(graph_.edges[e].target_node);
+    std::map<std::size_t, std::vector<std::size_t>> curves_of_group;
+    for(std::size_t n = 0; n < graph_.nodes.size(); ++n) curves_of_group[find(n)];
+    for(std::size_t i = 0; i < layout_.curves.size(); ++i)
+      if(layout_.curves[i].type == Layout_curve_type::NODE) curves_of_group[find(layout_.curves[i].node)].push_back(i);
+    for(const auto& g : curves_of_group)
+    {
+      Cell cell;
+      cell.type = Cell_type::NODE_PATCH;
+      cell.source = g.first;
+      chain_into_cycles(layout_, g.second, cell.boundary);
+      layout_.cells.push_back(cell);
+    }
+  }
+
+  const TriangleMesh& tm_;
+  VertexPointMap vpm_;
+  VertexIndexMap vim_;
+  FaceIndexMap fim_;
+  const Graph& graph_;
+  const std::vector<Curve_in>& feature_curves_;
+  double support_, split_angle_;
+  Surface_projection<TriangleMesh, VertexPointMap, GT> projection_;
+  Straightest_geodesic<TriangleMesh, VertexPointMap, FT> walker_;
+  Plane_cut<TriangleMesh, VertexPointMap, FT> cutter_;
+
+  std::vector<double> vertex_k_, kappa_;
+  std::vector<std::size_t> region_;
+  std::vector<char> initial_;
+  double mean_edge_ = 0;
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_node_of_; // (node, region)
+  std::set<std::pair<std::size_t, std::size_t>> split_;                      // (node, region)
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> split_nodes_;
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_curve_of_; // (edge, side)
+  std::map<std::size_t, std::vector<std::size_t>> not_offset_side_;
+  Layout layout_;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,154 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 6 of the pipeline (paper §4, Algorithm 4): the patch layout of a feature graph,
+// its offset nodes, offset curves and node curves, and the cells they bound.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_PATCH_LAYOUT_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_PATCH_LAYOUT_H
+
+#include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/layout_builder.h>
+#include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+namespace internal {
+template <class T> struct is_vector : std::false_type {};
+template <class T, class A> struct is_vector<std::vector<T, A>> : std::true_type {};
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Computes the patch layout of `graph` on `tm` (paper §4, Algorithm 4) from its smoothed
+feature curves:
+
+1. **Offset nodes** (§4.1). For each node and each region around it, the vertex of the
+   flat part of the region closest to the node by Dijkstra distance on the mesh graph. The
+   flat part is where the curvature `|k_max|` has fallen below half of that of the blends
+   there (the node blend at the node, the fillets of the edges bounding the region, the
+   smallest of them): this is where the blurred curvature step of a tangency crosses half
+   its height, i.e. the tangency line itself. The region's initial faces `I_i` count as
+   flat in any case.
+2. **Offset curves** (§4.2). Each feature curve is sampled uniformly by arc length between
+   the foot points of its two offset nodes; from each sample a straightest geodesic is shot
+   perpendicular to the curve into the region until it enters the flat part (where
+   `|k_max|` falls below half of its largest value along the ray, or an initial face;
+   this adapts to fillets of variable radius). Its length is
+   the distance function `d`, undefined where the ray leaves the region first. Undefined
+   values are interpolated, `d` is extended by mirroring at both ends,
+   `d(a - x) = 2 d(a) - d(a + x)` and `d(b + x) = 2 d(b) - d(b - x)`, so that the values at
+   the ends (the distances to the offset nodes) are kept, and convolved with a hat
+   function of support `convolution_support`; loops are convolved periodically. Shooting
+   the rays again with the smoothed lengths gives the offset curve, from offset node to
+   offset node.
+3. **Node curves** (§4.3). Around each node, for each feature edge, the two offset nodes of
+   the edge's regions are joined by the cut of the mesh with the plane that contains both
+   and the mean of their normals. Where two feature edges bounding a region meet at a node
+   at an angle above `node_split_angle`, the offset node is split in two, each the end of
+   its edge's offset curve at the first valid value of its distance function, joined by a
+   node curve (figure 7, right).
+4. **Cells**: one face patch per region, bounded by its offset curves; one fillet per
+   feature edge, bounded by its two offset curves and two node curves; one node patch per
+   node, bounded by its node curves. Where the offset nodes of the two ends of an edge
+   coincide on a side (a very short edge), the edge is not offset, and the node patches of
+   its nodes are one (figure 9, bottom right).
+
+Border edges (on an open mesh) are kept as border curves of the face patches they bound.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+
+\param tm the triangle mesh
+\param graph its feature graph, whose regions know their initial faces
+\param feature_curves the smoothed feature curves of `graph`, from `smooth_feature_curves()`
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{convolution_support}
+    \cgalParamDescription{the support of the hat function, as a fraction of the length of the feature curve}
+    \cgalParamType{`double`}
+    \cgalParamDefault{0.5 (half the curve length, as the paper suggests)}
+  \cgalParamNEnd
+  \cgalParamNBegin{node_split_angle}
+    \cgalParamDescription{the angle, in degrees, between two feature edges at a node above which the offset node between them is split}
+    \cgalParamType{`double`}
+    \cgalParamDefault{120}
+  \cgalParamNEnd
+  \cgalParamNBegin{face_curvature_map}
+    \cgalParamDescription{the face curvatures}
+    \cgalParamDefault{computed with `estimate_face_principal_curvatures()`}
+  \cgalParamNEnd
+  \cgalParamNBegin{concurrency_tag}
+    \cgalParamDescription{shoots the rays of the offset curves in parallel with TBB; the result is the same}
+    \cgalParamDefault{`CGAL::Sequential_tag`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\throws Invalid_input if `feature_curves` does not match `graph`, or for parameters out of range
+*/
+template <class TriangleMesh, class FT, class NamedParameters = parameters::Default_named_parameters>
+Patch_layout<TriangleMesh, FT> compute_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                                                    const std::vector<Feature_curve<TriangleMesh, FT>>& feature_curves,
+                                                    const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  if(feature_curves.size() != graph.edges.size())
+    throw Invalid_input("compute_patch_layout: one feature curve per edge of the graph is needed");
+  const double support = choose_parameter(get_parameter(np, internal_np::convolution_support), 0.5);
+  const double split_angle = choose_parameter(get_parameter(np, internal_np::node_split_angle), 120.);
+  if(!(support > 0) || !(support <= 1))
+    throw Invalid_input("compute_patch_layout: convolution_support must be in (0, 1]");
+  if(!(split_angle > 0) || !(split_angle <= 180))
+    throw Invalid_input("compute_patch_layout: node_split_angle must be in (0, 180] degrees");
+
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  typedef internal::Layout_builder<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>,
+                                   std::decay_t<decltype(fim)>, GT, FT> Builder;
+  Builder builder(tm, vpm, vim, fim, graph, feature_curves, internal::face_curvatures_of(tm, np), support,
+                  split_angle * M_PI / 180);
+  return builder.template build<Concurrency_tag>();
+}
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Convenience: smooths the feature curves of `graph` with `smooth_feature_curves()` and
+computes the patch layout from them. Takes the named parameters of both.
+*/
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters
+#ifndef DOXYGEN_RUNNING
+          , class = std::enable_if_t<!internal::is_vector<NamedParameters>::value>
+#endif
+          >
+Patch_layout<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type::FT>
+compute_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                     const NamedParameters& np = parameters::default_values())
+{
+  return compute_patch_layout(tm, graph, smooth_feature_curves(tm, graph, np), np);
+}
+
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,284 @@
+// The patch layout against the B-rep: one cell per B-rep surface, offset curves on the
+// tangency lines of the planes, node curves on the borders of the corner spheres, closed
+// cell boundaries; and the mirrored convolution of the distance function.
+
+#include "cad_parts.h"
+
+#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace PL = CGAL::Surface_mesh_patch_layout;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using cad::Mesh;
+typedef cad::K K;
+typedef Mesh::Face_index face_descriptor;
+typedef PL::Patch_layout<Mesh, K::FT> Layout;
+typedef PL::Feature_graph<Mesh> Graph;
+
+namespace {
+
+struct Layout_run
+{
+  Graph graph;
+  Layout layout;
+};
+
+Layout_run run(const Mesh& m)
+{
+  Layout_run r;
+  std::vector<std::size_t> region(m.number_of_faces());
+  r.graph = PL::compute_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
+  r.layout = PL::compute_patch_layout(m, r.graph);
+  return r;
+}
+
+double mean_edge_length(const Mesh& m)
+{
+  double s = 0;
+  for(auto e : m.edges()) s += std::sqrt(CGAL::squared_distance(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e)))));
+  return s / double(m.number_of_edges());
+}
+
+// The mesh edges between faces of two B-rep classes (e.g. the tangency lines of the
+// planes), per surface of the first class.
+std::map<int, std::vector<K::Segment_3>> boundaries(const cad::Part& p, int class_a, std::set<int> classes_b)
+{
+  std::map<int, std::vector<K::Segment_3>> out;
+  for(auto h : p.mesh.halfedges())
+  {
+    const face_descriptor a = p.mesh.face(h), b = p.mesh.face(p.mesh.opposite(h));
+    if(a == Mesh::null_face() || b == Mesh::null_face()) continue;
+    if(p.brep_class[a] == class_a && classes_b.count(p.brep_class[b]))
+      out[p.surface[a]].emplace_back(p.mesh.point(p.mesh.source(h)), p.mesh.point(p.mesh.target(h)));
+  }
+  return out;
+}
+
+double distance_to(const K::Point_3& q, const std::vector<K::Segment_3>& segments)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for(const K::Segment_3& s : segments) best = std::min(best, CGAL::squared_distance(q, s));
+  return std::sqrt(best);
+}
+
+int plane_of_region(const cad::Part& p, const Graph& g, std::size_t r)
+{
+  std::map<int, std::size_t> votes;
+  for(face_descriptor f : g.regions[r].initial_faces) ++votes[p.surface[f]];
+  int best = -1;
+  std::size_t n = 0;
+  for(const auto& v : votes) if(v.second > n) { n = v.second; best = v.first; }
+  return best;
+}
+
+struct Distances
+{
+  double mean = 0, p95 = 0;
+};
+
+Distances stats(std::vector<double> d)
+{
+  Distances s;
+  if(d.empty()) return s;
+  for(double x : d) s.mean += x;
+  s.mean /= double(d.size());
+  std::sort(d.begin(), d.end());
+  s.p95 = d[std::size_t(0.95 * double(d.size() - 1))];
+  return s;
+}
+
+} // namespace
+
+class PatchLayoutOnPart : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PatchLayoutOnPart, OneCellPerBrepSurfaceAndOffsetCurvesOnTheTangencyLines)
+{
+  const cad::Part p = cad::load(GetParam());
+  const Layout_run r = run(p.mesh);
+  const Layout& L = r.layout;
+  EXPECT_EQ(L.number_of_cells(PL::Cell_type::FACE_PATCH), p.count(cad::PLANE));
+  EXPECT_EQ(L.number_of_cells(PL::Cell_type::FILLET), p.count(cad::FILLET));
+  EXPECT_EQ(L.number_of_cells(PL::Cell_type::NODE_PATCH), p.count(cad::NODE_BLEND));
+
+  // each offset curve follows the boundary of its plane with the blends: the tangency
+  // line with its fillet, and at its ends the border with the node blends it runs to
+  const double h = mean_edge_length(p.mesh);
+  const auto plane_borders = boundaries(p, cad::PLANE, {cad::FILLET, cad::NODE_BLEND});
+  std::size_t offset_curves = 0;
+  for(const auto& c : L.curves)
+  {
+    if(c.type != PL::Layout_curve_type::OFFSET) continue;
+    ++offset_curves;
+    const int plane = plane_of_region(p, r.graph, c.region);
+    std::vector<double> d;
+    for(const auto& l : c.locations) d.push_back(distance_to(PMP::construct_point(l, p.mesh), plane_borders.at(plane)) / h);
+    const Distances s = stats(d);
+    EXPECT_LT(s.mean, 1.) << "offset curve of edge " << c.edge << " side " << c.side;
+    EXPECT_LT(s.p95, 2.) << "offset curve of edge " << c.edge << " side " << c.side;
+  }
+  EXPECT_EQ(offset_curves, 2 * p.count(cad::FILLET));
+}
+
+TEST_P(PatchLayoutOnPart, CellBoundariesCloseAndCurvesMeetAtOffsetNodes)
+{
+  const cad::Part p = cad::load(GetParam());
+  const Layout L = run(p.mesh).layout;
+  const double h = mean_edge_length(p.mesh);
+  // every curve ends at its offset nodes
+  for(const auto& c : L.curves)
+  {
+    ASSERT_FALSE(c.locations.empty());
+    if(c.closed) continue;
+    ASSERT_NE(c.start, Layout::none);
+    ASSERT_NE(c.end, Layout::none);
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(PMP::construct_point(c.locations.front(), p.mesh),
+                                               PMP::construct_point(L.offset_nodes[c.start].location, p.mesh))), 1e-9 * h);
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(PMP::construct_point(c.locations.back(), p.mesh),
+                                               PMP::construct_point(L.offset_nodes[c.end].location, p.mesh))), 1e-9 * h);
+  }
+  // every cell boundary is closed cycles of curves, and every curve bounds two cells
+  std::vector<int> uses(L.curves.size(), 0);
+  for(const auto& cell : L.cells)
+  {
+    ASSERT_FALSE(cell.boundary.empty());
+    for(const auto& cycle : cell.boundary)
+    {
+      ASSERT_FALSE(cycle.empty());
+      for(std::size_t k = 0; k < cycle.size(); ++k)
+      {
+        const auto& a = L.curves[cycle[k].curve];
+        const auto& b = L.curves[cycle[(k + 1) % cycle.size()].curve];
+        ++uses[cycle[k].curve];
+        if(a.closed) { EXPECT_EQ(cycle.size(), 1u); continue; }
+        const std::size_t a_end = cycle[k].reversed ? a.start : a.end;
+        const std::size_t b_start = cycle[(k + 1) % cycle.size()].reversed ? b.end : b.start;
+        EXPECT_EQ(a_end, b_start) << "open cycle";
+      }
+    }
+  }
+  for(std::size_t i = 0; i < uses.size(); ++i) EXPECT_EQ(uses[i], 2) << "curve " << i;
+  // two curves come close only near a common offset node
+  std::vector<CGAL::Bbox_3> boxes;
+  std::vector<std::vector<K::Point_3>> pts(L.curves.size());
+  for(std::size_t i = 0; i < L.curves.size(); ++i)
+  {
+    CGAL::Bbox_3 b;
+    for(const auto& l : L.curves[i].locations) { pts[i].push_back(PMP::construct_point(l, p.mesh)); b += pts[i].back().bbox(); }
+    boxes.push_back(b);
+  }
+  auto near_node = [&](const K::Point_3& q, std::size_t i) {
+    for(std::size_t o : {L.curves[i].start, L.curves[i].end})
+      if(o != Layout::none && CGAL::squared_distance(q, PMP::construct_point(L.offset_nodes[o].location, p.mesh)) < 4 * h * h)
+        return true;
+    return false;
+  };
+  for(std::size_t i = 0; i < L.curves.size(); ++i)
+    for(std::size_t j = i + 1; j < L.curves.size(); ++j)
+    {
+      if(!CGAL::do_overlap(boxes[i], boxes[j])) continue;
+      for(const K::Point_3& q : pts[i])
+      {
+        if(near_node(q, i) || near_node(q, j)) continue;
+        for(std::size_t k = 0; k + 1 < pts[j].size(); ++k)
+          EXPECT_GT(std::sqrt(CGAL::squared_distance(q, K::Segment_3(pts[j][k], pts[j][k + 1]))), 0.1 * h)
+            << "curves " << i << " and " << j << " meet away from an offset node";
+      }
+    }
+}
+
+// The parts can be replaced at compile time, e.g. to run the same checks on other data.
+#ifndef SMPL_LAYOUT_PARTS
+#define SMPL_LAYOUT_PARTS "small_box", "small_bracket", "small_slot", "small_tapered"
+#endif
+#ifndef SMPL_SPHERE_NODES_PART
+#define SMPL_SPHERE_NODES_PART "small_box"
+#endif
+#ifndef SMPL_VARIABLE_RADIUS_PART
+#define SMPL_VARIABLE_RADIUS_PART "small_tapered"
+#endif
+INSTANTIATE_TEST_SUITE_P(Parts, PatchLayoutOnPart, ::testing::Values(SMPL_LAYOUT_PARTS));
+
+TEST(PatchLayout, NodeCurvesFollowTheCornerSpheres)
+{
+  // on the box the node blends are spheres: the node curves run along their border with
+  // the fillets
+  const cad::Part p = cad::load(SMPL_SPHERE_NODES_PART);
+  const Layout L = run(p.mesh).layout;
+  const double h = mean_edge_length(p.mesh);
+  std::vector<K::Segment_3> sphere_borders;
+  for(const auto& s : boundaries(p, cad::NODE_BLEND, {cad::FILLET})) sphere_borders.insert(sphere_borders.end(), s.second.begin(), s.second.end());
+  std::size_t node_curves = 0;
+  for(const auto& c : L.curves)
+  {
+    if(c.type != PL::Layout_curve_type::NODE) continue;
+    ++node_curves;
+    std::vector<double> d;
+    for(const auto& l : c.locations) d.push_back(distance_to(PMP::construct_point(l, p.mesh), sphere_borders) / h);
+    EXPECT_LT(stats(d).mean, 2.) << "node curve of node " << c.node;
+    EXPECT_LT(stats(d).p95, 2.) << "node curve of node " << c.node;
+  }
+  EXPECT_EQ(node_curves, 2 * p.count(cad::FILLET));
+}
+
+TEST(PatchLayout, OffsetDistanceFollowsTheVariableRadius)
+{
+  // small_tapered has fillets whose radius goes from 0.12 to 0.35 along them: the
+  // distance from the feature curve to the face grows with it
+  const cad::Part p = cad::load(SMPL_VARIABLE_RADIUS_PART);
+  const Layout L = run(p.mesh).layout;
+  double largest_ratio = 1;
+  for(const auto& c : L.curves)
+  {
+    if(c.type != PL::Layout_curve_type::OFFSET || c.distance.size() < 3) continue;
+    const auto mm = std::minmax_element(c.distance.begin() + 1, c.distance.end() - 1);
+    largest_ratio = std::max(largest_ratio, *mm.second / *mm.first);
+  }
+  // the distance from the middle of a fillet to its tangency line is pi r / 4: it grows
+  // with the radius, 0.35 / 0.12 = 2.9 times; the ends near the corners are blurred
+  EXPECT_GT(largest_ratio, 1.8);
+}
+
+TEST(PatchLayout, MirroredConvolutionKeepsEndsAndLines)
+{
+  // mirrored at both ends, a linear function is unchanged by a symmetric kernel
+  std::vector<double> line;
+  for(int k = 0; k <= 40; ++k) line.push_back(0.3 + 0.01 * k);
+  const auto out = PL::internal::convolve_with_hat(line, 15., false);
+  for(std::size_t k = 0; k < line.size(); ++k) EXPECT_NEAR(out[k], line[k], 1e-12);
+  // a spike is smoothed, the ends are kept
+  std::vector<double> spiky(41, 1.);
+  spiky[0] = 0.5;
+  spiky[40] = 2.;
+  spiky[20] = 5.;
+  const auto s = PL::internal::convolve_with_hat(spiky, 10., false);
+  EXPECT_EQ(s.front(), 0.5);
+  EXPECT_EQ(s.back(), 2.);
+  EXPECT_LT(s[20], 2.);
+  // periodic: a constant stays, the mean is kept
+  std::vector<double> loop(30, 1.);
+  loop[7] = 4.;
+  const auto c = PL::internal::convolve_with_hat(loop, 5., true);
+  double sum = 0, sum_in = 0;
+  for(std::size_t k = 0; k < loop.size(); ++k) { sum += c[k]; sum_in += loop[k]; }
+  EXPECT_NEAR(sum, sum_in, 1e-9);
+  EXPECT_LT(c[7], 2.);
+}
+
+TEST(PatchLayout, BadParametersThrow)
+{
+  const cad::Part p = cad::load("demo_box");
+  std::vector<std::size_t> region(p.mesh.number_of_faces());
+  const Graph g = PL::compute_feature_graph(p.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh)));
+  const auto curves = PL::smooth_feature_curves(p.mesh, g);
+  EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, curves, CGAL::parameters::convolution_support(0.)), PL::Invalid_input);
+  EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, curves, CGAL::parameters::node_split_angle(200.)), PL::Invalid_input);
+  std::vector<PL::Feature_curve<Mesh, K::FT>> too_few(curves.begin(), curves.end() - 1);
+  EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, too_few), PL::Invalid_input);
+}
