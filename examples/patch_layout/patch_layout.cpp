@@ -8,6 +8,7 @@
 #include "tool_options.h"
 
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
@@ -32,6 +33,7 @@ typedef Mesh::Face_index face_descriptor;
 typedef PL::Principal_curvatures<K> Curvatures;
 typedef PL::Feature_graph<Mesh> Feature_graph;
 typedef PL::Feature_curve<Mesh, K::FT> Feature_curve;
+typedef PL::Patch_layout<Mesh, K::FT> Layout;
 
 namespace {
 
@@ -138,6 +140,14 @@ std::vector<Feature_curve> smooth_curves(const Mesh& mesh, const Curvature_resul
                                                      .concurrency_tag(CGAL::Parallel_if_available_tag()));
 }
 
+Layout compute_layout(const Mesh& mesh, const Curvature_result& c, const Feature_graph_result& fg,
+                      const std::vector<Feature_curve>& curves)
+{
+  auto fcm = boost::make_iterator_property_map(c.face.begin(), get(boost::face_index, mesh));
+  return PL::compute_patch_layout(mesh, fg.graph, curves, CGAL::parameters::face_curvature_map(fcm)
+                                                     .concurrency_tag(CGAL::Parallel_if_available_tag()));
+}
+
 // A colour per id, light and well apart for neighbouring ids (golden-ratio hues).
 CGAL::IO::Color color_of(std::size_t id, double saturation = 0.45, double value = 0.95)
 {
@@ -236,8 +246,36 @@ void write_edge_curve(Json_writer& j, const Mesh& mesh, const Feature_graph& g, 
   j.end_object();
 }
 
+void write_layout_curves(Json_writer& j, const Mesh& mesh, const Layout& layout)
+{
+  for(const Layout::Curve& c : layout.curves)
+  {
+    if(c.type == PL::Layout_curve_type::BORDER) continue; // reported with the feature graph
+    j.begin_object();
+    if(c.type == PL::Layout_curve_type::OFFSET)
+    {
+      j.field("type", "offset");
+      j.field("edge", (unsigned long)c.edge);
+      j.field("side", (unsigned long)c.side);
+      j.field("region", (unsigned long)c.region);
+    }
+    else
+    {
+      j.field("type", "node");
+      j.field("node", (unsigned long)c.node);
+      if(c.edge != Layout::none) j.field("edge", (unsigned long)c.edge);
+    }
+    j.field("closed", c.closed);
+    j.key("points").begin_array();
+    for(const auto& l : c.locations) write_point(j, CGAL::Polygon_mesh_processing::construct_point(l, mesh));
+    if(c.closed && !c.locations.empty()) write_point(j, CGAL::Polygon_mesh_processing::construct_point(c.locations.front(), mesh));
+    j.end_array();
+    j.end_object();
+  }
+}
+
 void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g, const std::vector<Feature_curve>& curves,
-                  bool raw)
+                  bool raw, const Layout& layout)
 {
   j.key("curves").begin_array();
   for(std::size_t e = 0; e < g.edges.size(); ++e)
@@ -255,11 +293,13 @@ void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g, cons
     write_edge_curve(j, mesh, g, e, "feature", smoothed, &curves[e].energy);
     if(raw) write_edge_curve(j, mesh, g, e, "feature_raw", edge_points, nullptr);
   }
+  write_layout_curves(j, mesh, layout);
   j.end_array();
 }
 
 void write_report(const std::string& path, const Tool_options& o, const Mesh& mesh, const Curvature_result& c,
-                  const Feature_graph_result& fg, const std::vector<Feature_curve>& curves, const Stage_timer& timer)
+                  const Feature_graph_result& fg, const std::vector<Feature_curve>& curves, const Layout& layout,
+                  const Stage_timer& timer)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
@@ -275,7 +315,13 @@ void write_report(const std::string& path, const Tool_options& o, const Mesh& me
   j.field("smoothing_steps", (unsigned long)(o.smoothing_steps ? *o.smoothing_steps : 200));
   j.end_object();
   write_feature_graph(j, mesh, fg.graph);
-  write_curves(j, mesh, fg.graph, curves, o.raw_feature_curves);
+  j.key("patch_layout").begin_object();
+  j.field("face_patches", (unsigned long)layout.number_of_cells(PL::Cell_type::FACE_PATCH));
+  j.field("fillets", (unsigned long)layout.number_of_cells(PL::Cell_type::FILLET));
+  j.field("node_patches", (unsigned long)layout.number_of_cells(PL::Cell_type::NODE_PATCH));
+  j.field("offset_nodes", (unsigned long)layout.offset_nodes.size());
+  j.end_object();
+  write_curves(j, mesh, fg.graph, curves, o.raw_feature_curves, layout);
   j.key("timings_s").begin_object();
   for(const auto& st : timer.stages) j.field(st.first, st.second);
   j.field("total", timer.total());
@@ -293,14 +339,18 @@ int run(const Tool_options& o)
   const Curvature_result curv = timer.run("curvatures", [&] { return compute_curvatures(mesh, o); });
   const Feature_graph_result fg = timer.run("feature_graph", [&] { return compute_regions(mesh, curv, o); });
   const std::vector<Feature_curve> curves = timer.run("smoothing", [&] { return smooth_curves(mesh, curv, fg, o); });
+  const Layout layout = timer.run("patch_layout", [&] { return compute_layout(mesh, curv, fg, curves); });
 
   if(!o.curvature_ply.empty()) write_curvature_ply(o.curvature_ply, mesh, curv);
   if(!o.output_ply.empty()) write_result_ply(o.output_ply, mesh, fg);
-  if(!o.report_json.empty()) write_report(o.report_json, o, mesh, curv, fg, curves, timer);
+  if(!o.report_json.empty()) write_report(o.report_json, o, mesh, curv, fg, curves, layout, timer);
 
   std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
             << " faces\nfeature graph: " << fg.graph.regions.size() << " faces, "
             << fg.graph.number_of_feature_edges() << " edges, " << fg.graph.nodes.size() << " nodes"
+            << "\npatch layout: " << layout.number_of_cells(PL::Cell_type::FACE_PATCH) << " face patches, "
+            << layout.number_of_cells(PL::Cell_type::FILLET) << " fillets, "
+            << layout.number_of_cells(PL::Cell_type::NODE_PATCH) << " node patches"
             << "\ntime: " << timer.total() << " s\n";
   return 0;
 }
