@@ -644,8 +644,7 @@ private:
                                 layout_.offset_nodes[c.start].region == r;
         if(offset_in_r || split_in_r) ids.push_back(i);
       }
-      if(ids.empty() && graph_.regions[r].initial_faces.empty()) continue;
-      Cell cell;
+      Cell cell; // also for a region with no flat part and no curve (a closed component): every face has a cell
       cell.type = Cell_type::FACE_PATCH;
       cell.source = r;
       chain_into_cycles(layout_, ids, cell.boundary);

@@ -1,0 +1,292 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 7 of the pipeline, for users who must keep their mesh: every face of the input
+// takes the cell of the patch layout that holds most of its area.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_LABEL_FACES_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_LABEL_FACES_H
+
+#include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <map>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+
+namespace internal {
+
+// A piece of a layout curve inside one face, with the cells on its left and right.
+struct Curve_piece
+{
+  Vec3 p, q;
+  std::size_t left, right;
+};
+
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Labels every face of `tm` with the cell of `layout` that holds most of its area, without
+changing the mesh: a face no curve crosses takes the cell it lies in; a face crossed by
+curves is sampled at 21 points, each taking the cell on its side of the nearest curve
+piece in the face, and takes the cell of most samples. Each curve knows its two cells
+(an offset curve separates its face patch from its fillet, a node curve its fillet or
+face patch from its node patch), so no cell is guessed.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam FacePatchMap a model of `WritablePropertyMap` from faces to `std::size_t` (the index of the cell in `layout.cells`)
+\tparam FaceTypeMap a model of `WritablePropertyMap` from faces to `Cell_type`
+
+\param tm the triangle mesh the layout was computed on
+\param graph its feature graph
+\param layout its patch layout
+\param face_patch receives the cell of every face
+\param face_type receives the type of that cell
+\param np optional `vertex_point_map`, `face_index_map`
+*/
+template <class TriangleMesh, class FT, class FacePatchMap, class FaceTypeMap,
+          class NamedParameters = parameters::Default_named_parameters>
+void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                                   const Patch_layout<TriangleMesh, FT>& layout, FacePatchMap face_patch,
+                                   FaceTypeMap face_type, const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using namespace internal;
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef Patch_layout<TriangleMesh, FT> Layout;
+  typedef typename Layout::Face_location Face_location;
+  const std::size_t none = Layout::none;
+
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  auto P = [&](vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
+  auto corners = [&](face_descriptor f) {
+    const halfedge_descriptor h = halfedge(f, tm);
+    return std::array<vertex_descriptor, 3>{source(h, tm), target(h, tm), target(next(h, tm), tm)};
+  };
+  auto point = [&](const Face_location& l) {
+    const auto c = corners(l.first);
+    return P(c[0]) * CGAL::to_double(l.second[0]) + P(c[1]) * CGAL::to_double(l.second[1]) + P(c[2]) * CGAL::to_double(l.second[2]);
+  };
+  auto normal = [&](face_descriptor f) {
+    const auto c = corners(f);
+    return normalized(cross(P(c[1]) - P(c[0]), P(c[2]) - P(c[0])));
+  };
+  // whether the point of l lies in the closure of face f
+  auto in_face = [&](const Face_location& l, face_descriptor f) {
+    if(l.first == f) return true;
+    const auto cf = corners(f), cl = corners(l.first);
+    for(int k = 0; k < 3; ++k)
+      if(CGAL::to_double(l.second[k]) > 1e-12 && cl[k] != cf[0] && cl[k] != cf[1] && cl[k] != cf[2]) return false;
+    return true;
+  };
+
+  // the cells of the layout by what they stand for
+  std::map<std::size_t, std::size_t> face_patch_of_region, fillet_of_edge, node_patch_of_node;
+  for(std::size_t i = 0; i < layout.cells.size(); ++i)
+  {
+    const auto& c = layout.cells[i];
+    if(c.type == Cell_type::FACE_PATCH) face_patch_of_region[c.source] = i;
+    else if(c.type == Cell_type::FILLET) fillet_of_edge[c.source] = i;
+  }
+  // node patches by node: a node patch's source is one node of its group; its node
+  // curves name the nodes
+  for(std::size_t i = 0; i < layout.cells.size(); ++i)
+  {
+    const auto& c = layout.cells[i];
+    if(c.type != Cell_type::NODE_PATCH) continue;
+    node_patch_of_node[c.source] = i;
+    for(const auto& cycle : c.boundary)
+      for(const auto& u : cycle) node_patch_of_node[layout.curves[u.curve].node] = i;
+  }
+  auto find = [&](const std::map<std::size_t, std::size_t>& m, std::size_t k) {
+    auto it = m.find(k);
+    return it == m.end() ? none : it->second;
+  };
+
+  // the pieces of every curve, per face
+  std::vector<std::vector<Curve_piece>> pieces(num_faces(tm));
+  const Plane_cut<TriangleMesh, std::decay_t<decltype(vpm)>, FT> cutter(tm, vpm);
+  for(const auto& c : layout.curves)
+  {
+    std::size_t left = none, right = none;
+    switch(c.type)
+    {
+      case Layout_curve_type::OFFSET:
+        left = find(face_patch_of_region, c.region);
+        right = find(fillet_of_edge, c.edge);
+        if(c.side == 1) std::swap(left, right);
+        break;
+      case Layout_curve_type::BORDER:
+        left = find(face_patch_of_region, c.region);
+        break;
+      case Layout_curve_type::NODE:
+        if(c.edge != none) { left = find(node_patch_of_node, c.node); right = find(fillet_of_edge, c.edge); }
+        else
+        {
+          // a split: the node patch is on the side of the node
+          left = find(node_patch_of_node, c.node);
+          right = find(face_patch_of_region, layout.offset_nodes[c.start].region);
+          const Vec3 a = point(c.locations.front()), b = point(c.locations.back());
+          const Vec3 mid = point(c.locations[c.locations.size() / 2]);
+          const Vec3 node = P(graph.nodes[c.node].vertex);
+          if(dot(cross(b - a, node - mid), normal(c.locations[c.locations.size() / 2].first)) < 0) std::swap(left, right);
+        }
+        break;
+    }
+    const std::size_t n = c.locations.size();
+    const std::size_t segments = c.closed ? n : (n == 0 ? 0 : n - 1);
+    for(std::size_t k = 0; k < segments; ++k)
+    {
+      const Face_location& a = c.locations[k];
+      const Face_location& b = c.locations[(k + 1) % n];
+      std::vector<Face_location> path;
+      if(in_face(b, a.first) || in_face(a, b.first)) path = {a, b};
+      else path = cutter.cut(a, b, normal(a.first) + normal(b.first));
+      for(std::size_t j = 0; j + 1 < path.size(); ++j)
+      {
+        const face_descriptor f = in_face(path[j + 1], path[j].first) ? path[j].first : path[j + 1].first;
+        pieces[get(fim, f)].push_back(Curve_piece{point(path[j]), point(path[j + 1]), left, right});
+      }
+    }
+  }
+
+  // the cell at point x of a crossed face: the side of the nearest piece
+  auto cell_at = [&](face_descriptor f, const Vec3& x) {
+    const auto& ps = pieces[get(fim, f)];
+    const Vec3 n = normal(f);
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t cell = none;
+    for(const Curve_piece& pc : ps)
+    {
+      const Vec3 d = pc.q - pc.p;
+      const double L2 = squared_norm(d);
+      const double u = L2 > 0 ? std::max(0., std::min(1., dot(x - pc.p, d) / L2)) : 0.;
+      const double dist = squared_distance(pc.p + d * u, x);
+      if(dist < best && L2 > 0)
+      {
+        best = dist;
+        cell = dot(cross(d, x - pc.p), n) >= 0 ? pc.left : pc.right;
+      }
+    }
+    return cell;
+  };
+
+  std::vector<std::size_t> label(num_faces(tm), none);
+  std::deque<face_descriptor> queue;
+  for(face_descriptor f : faces(tm))
+  {
+    if(pieces[get(fim, f)].empty()) continue;
+    const auto c = corners(f);
+    std::map<std::size_t, int> votes;
+    for(int i = 0; i <= 5; ++i)
+      for(int j = 0; i + j <= 5; ++j)
+      {
+        const double a = (i + 0.2) / 5.6, b = (j + 0.2) / 5.6; // strictly inside
+        const Vec3 x = P(c[0]) * (1 - a - b) + P(c[1]) * a + P(c[2]) * b;
+        const std::size_t cell = cell_at(f, x);
+        if(cell != none) ++votes[cell];
+      }
+    int most = 0;
+    for(const auto& v : votes) if(v.second > most) { most = v.second; label[get(fim, f)] = v.first; }
+    // the uncrossed neighbours take the cell on their side of the shared edge
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const face_descriptor g = face(opposite(h, tm), tm);
+      if(g == GT::null_face() || !pieces[get(fim, g)].empty() || label[get(fim, g)] != none) continue;
+      const std::size_t cell = cell_at(f, (P(source(h, tm)) + P(target(h, tm))) * 0.5);
+      if(cell == none) continue;
+      label[get(fim, g)] = cell;
+      queue.push_back(g);
+    }
+  }
+  // flood the uncrossed faces
+  while(!queue.empty())
+  {
+    const face_descriptor f = queue.front();
+    queue.pop_front();
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const face_descriptor g = face(opposite(h, tm), tm);
+      if(g == GT::null_face() || label[get(fim, g)] != none || !pieces[get(fim, g)].empty()) continue;
+      label[get(fim, g)] = label[get(fim, f)];
+      queue.push_back(g);
+    }
+  }
+  // faces no curve bounds (a component with no layout curve): the face patch of their region
+  {
+    std::vector<std::size_t> region(num_faces(tm), none);
+    for(std::size_t r = 0; r < graph.regions.size(); ++r)
+      for(face_descriptor f : graph.regions[r].initial_faces) region[get(fim, f)] = r;
+    for(face_descriptor f : faces(tm))
+    {
+      if(label[get(fim, f)] != none) continue;
+      std::vector<face_descriptor> component(1, f), stack(1, f);
+      label[get(fim, f)] = none - 1; // visiting
+      std::size_t r = region[get(fim, f)];
+      while(!stack.empty())
+      {
+        const face_descriptor x = stack.back();
+        stack.pop_back();
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(x, tm), tm))
+        {
+          const face_descriptor g = face(opposite(h, tm), tm);
+          if(g == GT::null_face() || label[get(fim, g)] != none) continue;
+          label[get(fim, g)] = none - 1;
+          if(r == none) r = region[get(fim, g)];
+          component.push_back(g);
+          stack.push_back(g);
+        }
+      }
+      std::size_t cell = r != none ? find(face_patch_of_region, r) : none;
+      if(cell == none) // enclosed by faces that are labelled: the most common cell around it
+      {
+        std::map<std::size_t, int> around;
+        for(face_descriptor x : component)
+          for(halfedge_descriptor h : halfedges_around_face(halfedge(x, tm), tm))
+          {
+            const face_descriptor g = face(opposite(h, tm), tm);
+            if(g != GT::null_face() && label[get(fim, g)] < layout.cells.size()) ++around[label[get(fim, g)]];
+          }
+        int most = 0;
+        for(const auto& a : around) if(a.second > most) { most = a.second; cell = a.first; }
+      }
+      if(cell == none) // no flat face at all: the face patch of the first region without cells
+        for(const auto& fp : face_patch_of_region)
+          if(layout.cells[fp.second].boundary.empty()) { cell = fp.second; break; }
+      for(face_descriptor g : component) label[get(fim, g)] = cell;
+    }
+  }
+  for(face_descriptor f : faces(tm))
+  {
+    const std::size_t l = label[get(fim, f)];
+    if(l == none || l >= layout.cells.size())
+      throw Invalid_input("label_faces_with_patch_layout: a face is in no cell of the layout");
+    put(face_patch, f, l);
+    put(face_type, f, layout.cells[l].type);
+  }
+}
+
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif
