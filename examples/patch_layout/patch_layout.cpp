@@ -8,7 +8,9 @@
 #include "tool_options.h"
 
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/label_faces.h>
 #include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
@@ -47,13 +49,19 @@ struct Input_error : std::runtime_error
 struct Stage_timer
 {
   std::vector<std::pair<std::string, double>> stages;
+  bool verbose = false; // a progress line on stderr for each stage longer than a second
   template <class F> auto run(const std::string& name, F&& f)
   {
     const auto start = std::chrono::steady_clock::now();
     struct Record
     {
       Stage_timer* t; std::string n; std::chrono::steady_clock::time_point s;
-      ~Record() { t->stages.emplace_back(n, std::chrono::duration<double>(std::chrono::steady_clock::now() - s).count()); }
+      ~Record()
+      {
+        const double d = std::chrono::duration<double>(std::chrono::steady_clock::now() - s).count();
+        t->stages.emplace_back(n, d);
+        if(t->verbose && d > 1.) std::cerr << "patch_layout: " << n << " took " << d << " s\n";
+      }
     } record{this, name, start};
     return f();
   }
@@ -70,7 +78,7 @@ bool same_file(const std::string& a, const std::string& b)
 // Refuses an output path that would overwrite the input.
 void check_outputs(const Tool_options& o)
 {
-  for(const std::string* out : {&o.output_ply, &o.report_json, &o.curvature_ply})
+  for(const std::string* out : {&o.output_ply, &o.report_json, &o.curvature_ply, &o.curves_txt})
     if(!out->empty() && same_file(*out, o.input))
       throw Usage_error("output '" + *out + "' would overwrite the input");
 }
@@ -171,7 +179,8 @@ CGAL::IO::Color color_of(std::size_t id, double saturation = 0.45, double value 
 void write_ply(const std::string& path, const Mesh& mesh)
 {
   std::ofstream os(path, std::ios::binary);
-  if(!os || !CGAL::IO::write_PLY(os, mesh, CGAL::parameters::use_binary_mode(true)) || !os)
+  CGAL::IO::set_binary_mode(os); // exact coordinates, compact
+  if(!os || !CGAL::IO::write_PLY(os, mesh) || !os)
     throw Input_error("cannot write '" + path + "'");
 }
 
@@ -192,17 +201,64 @@ void write_curvature_ply(const std::string& path, const Mesh& input, const Curva
   write_ply(path, out);
 }
 
-void write_result_ply(const std::string& path, const Mesh& input, const Feature_graph_result& fg)
+// The final mesh: the input cut along the layout (or, with --no-cut, the input with
+// its faces labelled), with its per-face results.
+struct Result_mesh
 {
-  Mesh out = input;
-  auto region = out.add_property_map<face_descriptor, int>("f:region").first;
+  Mesh mesh;
+  std::size_t not_inserted = 0;
+};
+
+Result_mesh make_result_mesh(const Mesh& input, const Feature_graph_result& fg, const Layout& layout, bool cut)
+{
+  Result_mesh r;
+  r.mesh = input;
+  Mesh& out = r.mesh;
+  auto patch = out.add_property_map<face_descriptor, std::size_t>("f:patch_id").first;
+  auto type = out.add_property_map<face_descriptor, PL::Cell_type>("f:cell_type").first;
+  auto source = out.add_property_map<face_descriptor, std::size_t>("f:source_id").first;
+  if(cut) r.not_inserted = PL::split_along_patch_layout(out, fg.graph, layout, patch, type, source);
+  else
+  {
+    PL::label_faces_with_patch_layout(out, fg.graph, layout, patch, type);
+    for(face_descriptor f : out.faces()) source[f] = f.idx();
+  }
+  // the properties written to the PLY, as ints
+  auto p_patch = out.add_property_map<face_descriptor, int>("f:patch").first;
+  auto p_type = out.add_property_map<face_descriptor, int>("f:patch_type").first;
+  auto p_region = out.add_property_map<face_descriptor, int>("f:region").first;
+  auto p_source = out.add_property_map<face_descriptor, int>("f:source_face").first;
   auto color = out.add_property_map<face_descriptor, CGAL::IO::Color>("f:color").first;
   for(face_descriptor f : out.faces())
   {
-    region[f] = int(fg.region[f.idx()]);
-    color[f] = color_of(fg.region[f.idx()]);
+    p_patch[f] = int(patch[f]);
+    p_type[f] = int(type[f]);
+    p_source[f] = int(source[f]);
+    p_region[f] = int(fg.region[source[f]]);
+    // face patches light, one colour each; fillets blue, node patches red
+    color[f] = type[f] == PL::Cell_type::FACE_PATCH ? color_of(patch[f], 0.25, 0.97)
+             : (type[f] == PL::Cell_type::FILLET ? CGAL::IO::Color(40, 90, 220) : CGAL::IO::Color(230, 60, 40));
   }
-  write_ply(path, out);
+  out.remove_property_map(patch);
+  out.remove_property_map(type);
+  out.remove_property_map(source);
+  return r;
+}
+
+void write_curves_txt(const std::string& path, const Mesh& mesh, const Layout& layout)
+{
+  std::ofstream os(path);
+  if(!os) throw Input_error("cannot write '" + path + "'");
+  os.precision(17);
+  for(const Layout::Curve& c : layout.curves)
+  {
+    const std::size_t n = c.locations.size() + (c.closed ? 1 : 0);
+    os << n;
+    for(std::size_t k = 0; k < n; ++k)
+      os << ' ' << CGAL::Polygon_mesh_processing::construct_point(c.locations[k % c.locations.size()], mesh);
+    os << '\n';
+  }
+  if(!os) throw Input_error("cannot write '" + path + "'");
 }
 
 void write_point(Json_writer& j, const K::Point_3& p)
@@ -248,8 +304,9 @@ void write_edge_curve(Json_writer& j, const Mesh& mesh, const Feature_graph& g, 
 
 void write_layout_curves(Json_writer& j, const Mesh& mesh, const Layout& layout)
 {
-  for(const Layout::Curve& c : layout.curves)
+  for(std::size_t line = 0; line < layout.curves.size(); ++line)
   {
+    const Layout::Curve& c = layout.curves[line];
     if(c.type == PL::Layout_curve_type::BORDER) continue; // reported with the feature graph
     j.begin_object();
     if(c.type == PL::Layout_curve_type::OFFSET)
@@ -266,6 +323,7 @@ void write_layout_curves(Json_writer& j, const Mesh& mesh, const Layout& layout)
       if(c.edge != Layout::none) j.field("edge", (unsigned long)c.edge);
     }
     j.field("closed", c.closed);
+    j.field("curves_file_line", (unsigned long)(line + 1));
     j.key("points").begin_array();
     for(const auto& l : c.locations) write_point(j, CGAL::Polygon_mesh_processing::construct_point(l, mesh));
     if(c.closed && !c.locations.empty()) write_point(j, CGAL::Polygon_mesh_processing::construct_point(c.locations.front(), mesh));
@@ -299,7 +357,7 @@ void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g, cons
 
 void write_report(const std::string& path, const Tool_options& o, const Mesh& mesh, const Curvature_result& c,
                   const Feature_graph_result& fg, const std::vector<Feature_curve>& curves, const Layout& layout,
-                  const Stage_timer& timer)
+                  const Result_mesh& result, const Stage_timer& timer)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
@@ -313,6 +371,8 @@ void write_report(const std::string& path, const Tool_options& o, const Mesh& me
   j.field("flatness_threshold", fg.graph.flatness_threshold);
   j.field("stability_threshold", fg.graph.stability_threshold);
   j.field("smoothing_steps", (unsigned long)(o.smoothing_steps ? *o.smoothing_steps : 200));
+  j.field("convolution_support", 0.5);
+  j.field("node_split_angle", 120.);
   j.end_object();
   write_feature_graph(j, mesh, fg.graph);
   j.key("patch_layout").begin_object();
@@ -320,6 +380,9 @@ void write_report(const std::string& path, const Tool_options& o, const Mesh& me
   j.field("fillets", (unsigned long)layout.number_of_cells(PL::Cell_type::FILLET));
   j.field("node_patches", (unsigned long)layout.number_of_cells(PL::Cell_type::NODE_PATCH));
   j.field("offset_nodes", (unsigned long)layout.offset_nodes.size());
+  j.field("cut", !o.no_cut);
+  j.field("output_faces", (unsigned long)result.mesh.number_of_faces());
+  j.field("curve_pieces_not_inserted", (unsigned long)result.not_inserted);
   j.end_object();
   write_curves(j, mesh, fg.graph, curves, o.raw_feature_curves, layout);
   j.key("timings_s").begin_object();
@@ -335,15 +398,18 @@ int run(const Tool_options& o)
 {
   check_outputs(o);
   Stage_timer io_timer, timer;
+  timer.verbose = !o.quiet;
   const Mesh mesh = io_timer.run("read", [&] { return read_input(o.input); });
   const Curvature_result curv = timer.run("curvatures", [&] { return compute_curvatures(mesh, o); });
   const Feature_graph_result fg = timer.run("feature_graph", [&] { return compute_regions(mesh, curv, o); });
   const std::vector<Feature_curve> curves = timer.run("smoothing", [&] { return smooth_curves(mesh, curv, fg, o); });
   const Layout layout = timer.run("patch_layout", [&] { return compute_layout(mesh, curv, fg, curves); });
+  const Result_mesh result = timer.run(o.no_cut ? "labelling" : "cutting", [&] { return make_result_mesh(mesh, fg, layout, !o.no_cut); });
 
   if(!o.curvature_ply.empty()) write_curvature_ply(o.curvature_ply, mesh, curv);
-  if(!o.output_ply.empty()) write_result_ply(o.output_ply, mesh, fg);
-  if(!o.report_json.empty()) write_report(o.report_json, o, mesh, curv, fg, curves, layout, timer);
+  write_ply(o.output_ply, result.mesh);
+  if(!o.curves_txt.empty()) write_curves_txt(o.curves_txt, mesh, layout);
+  if(!o.report_json.empty()) write_report(o.report_json, o, mesh, curv, fg, curves, layout, result, timer);
 
   std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
             << " faces\nfeature graph: " << fg.graph.regions.size() << " faces, "
@@ -351,7 +417,7 @@ int run(const Tool_options& o)
             << "\npatch layout: " << layout.number_of_cells(PL::Cell_type::FACE_PATCH) << " face patches, "
             << layout.number_of_cells(PL::Cell_type::FILLET) << " fillets, "
             << layout.number_of_cells(PL::Cell_type::NODE_PATCH) << " node patches"
-            << "\ntime: " << timer.total() << " s\n";
+            << "\ntime: " << timer.total() << " s; wrote " << o.output_ply << "\n";
   return 0;
 }
 

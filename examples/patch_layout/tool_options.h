@@ -29,19 +29,27 @@ struct Tool_options
   std::optional<double> t;           // --t
   std::optional<std::size_t> smoothing_steps; // --smoothing-steps
   bool raw_feature_curves = false;   // --raw-feature-curves
+  std::string curves_txt;            // --curves
+  bool no_cut = false;               // --no-cut
+  bool quiet = false;                // --quiet
   bool help = false;
 };
 
 inline const char* usage_text()
 {
   return
-    "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curvature CURV.ply]\n"
-    "                    [--tau X] [--t X] [--smoothing-steps N] [--raw-feature-curves]\n"
-    "                    [--curvature-radius R] [--help]\n"
+    "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curves CURVES.polylines.txt]\n"
+    "                    [--tau X] [--t X] [--smoothing-steps N] [--no-cut] [--quiet] [--help]\n"
+    "                    [--curvature CURV.ply] [--raw-feature-curves] [--curvature-radius R]\n"
     "\n"
     "Computes the patch layout of the triangle mesh INPUT (OFF, OBJ, PLY or STL).\n"
     "\n"
-    "  -o OUTPUT.ply           the mesh with int face property 'region' and a colour per region\n"
+    "  -o OUTPUT.ply           the mesh cut along the layout, with int face properties patch,\n"
+    "                          patch_type (0 face patch, 1 fillet, 2 node patch), region and\n"
+    "                          source_face, and a colour per type (default: INPUT.patches.ply)\n"
+    "  --curves FILE           every layout curve, one polyline a line: n x1 y1 z1 ... xn yn zn\n"
+    "  --no-cut                label the input faces instead of cutting the mesh\n"
+    "  --quiet                 no progress lines on stderr\n"
     "  --report REPORT.json    counts, parameters and timings as JSON\n"
     "  --curvature CURV.ply    the mesh with per-vertex k_max, k_min, dmin_x, dmin_y, dmin_z\n"
     "  --tau X                 flatness threshold: faces with |k_max| < X are flat\n"
@@ -94,11 +102,21 @@ inline Tool_options parse_tool_options(int argc, char** argv)
     else if(a == "--t") o.t = parse_positive_number(a, need_value(i));
     else if(a == "--smoothing-steps") o.smoothing_steps = parse_count(a, need_value(i));
     else if(a == "--raw-feature-curves") o.raw_feature_curves = true;
+    else if(a == "--curves") o.curves_txt = need_value(i);
+    else if(a == "--no-cut") o.no_cut = true;
+    else if(a == "--quiet") o.quiet = true;
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
     else if(o.input.empty()) o.input = a;
     else throw Usage_error("more than one input file: '" + o.input + "' and '" + a + "'");
   }
   if(!o.help && o.input.empty()) throw Usage_error("no input file");
+  if(!o.help && o.output_ply.empty())
+  {
+    const std::size_t dot = o.input.find_last_of('.');
+    const std::size_t slash = o.input.find_last_of('/');
+    const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+    o.output_ply = (has_ext ? o.input.substr(0, dot) : o.input) + ".patches.ply";
+  }
   return o;
 }
 

@@ -21,6 +21,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -34,6 +35,138 @@ struct Curve_piece
   Vec3 p, q;
   std::size_t left, right;
 };
+
+// The cells on the left and on the right of each curve of the layout (in the direction of
+// its vertices, seen from the side of the face normals): an offset curve has its face
+// patch away from the feature curve and its fillet towards it; a node curve has its node
+// patch on its left (it runs from the left to the right offset node of its edge, seen
+// from the node); at a split, the node patch is on the side of the node; a border curve
+// has its face patch on the left.
+template <class TriangleMesh, class FT, class NamedParameters>
+std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                                                              const Patch_layout<TriangleMesh, FT>& layout,
+                                                              const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef Patch_layout<TriangleMesh, FT> Layout;
+  const std::size_t none = Layout::none;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  auto P = [&](typename boost::graph_traits<TriangleMesh>::vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
+  auto point = [&](const typename Layout::Face_location& l) {
+    const auto h = halfedge(l.first, tm);
+    return P(source(h, tm)) * CGAL::to_double(l.second[0]) + P(target(h, tm)) * CGAL::to_double(l.second[1]) +
+           P(target(next(h, tm), tm)) * CGAL::to_double(l.second[2]);
+  };
+  std::map<std::size_t, std::size_t> face_patch_of_region, fillet_of_edge, node_patch_of_node;
+  for(std::size_t i = 0; i < layout.cells.size(); ++i)
+  {
+    const auto& c = layout.cells[i];
+    if(c.type == Cell_type::FACE_PATCH) face_patch_of_region[c.source] = i;
+    else if(c.type == Cell_type::FILLET) fillet_of_edge[c.source] = i;
+    else
+    {
+      node_patch_of_node[c.source] = i;
+      for(const auto& cycle : c.boundary)
+        for(const auto& u : cycle) node_patch_of_node[layout.curves[u.curve].node] = i;
+    }
+  }
+  auto find = [&](const std::map<std::size_t, std::size_t>& m, std::size_t k) {
+    auto it = m.find(k);
+    return it == m.end() ? none : it->second;
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> sides(layout.curves.size(), std::make_pair(none, none));
+  for(std::size_t ci = 0; ci < layout.curves.size(); ++ci)
+  {
+    const auto& c = layout.curves[ci];
+    std::size_t left = none, right = none;
+    switch(c.type)
+    {
+      case Layout_curve_type::OFFSET:
+        left = find(face_patch_of_region, c.region);
+        right = find(fillet_of_edge, c.edge);
+        if(c.side == 1) std::swap(left, right);
+        break;
+      case Layout_curve_type::BORDER:
+        left = find(face_patch_of_region, c.region);
+        break;
+      case Layout_curve_type::NODE:
+        left = find(node_patch_of_node, c.node);
+        if(c.edge != none) right = find(fillet_of_edge, c.edge);
+        else if(!c.locations.empty())
+        {
+          right = find(face_patch_of_region, layout.offset_nodes[c.start].region);
+          const auto& mid_l = c.locations[c.locations.size() / 2];
+          const Vec3 a = point(c.locations.front()), b = point(c.locations.back()), mid = point(mid_l);
+          const auto h = halfedge(mid_l.first, tm);
+          const Vec3 n = cross(P(target(h, tm)) - P(source(h, tm)), P(target(next(h, tm), tm)) - P(source(h, tm)));
+          if(dot(cross(b - a, P(graph.nodes[c.node].vertex) - mid), n) < 0) std::swap(left, right);
+        }
+        break;
+    }
+    sides[ci] = std::make_pair(left, right);
+  }
+  return sides;
+}
+
+// Keeps the largest connected piece of every cell; the other pieces (slivers left where
+// curves meet at a sharp angle or where a snap moved a crossing) join the neighbouring
+// cell they share most edges with. `label` maps faces to cells.
+template <class TriangleMesh, class LabelOf>
+void keep_cells_connected(const TriangleMesh& tm, LabelOf& label)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::face_descriptor face_descriptor;
+  for(int round = 0; round < 8; ++round)
+  {
+    // the connected pieces of every cell
+    std::map<face_descriptor, std::size_t> piece;
+    std::vector<std::vector<face_descriptor>> pieces;
+    for(face_descriptor f : faces(tm))
+    {
+      if(piece.count(f)) continue;
+      const std::size_t id = pieces.size();
+      pieces.emplace_back(1, f);
+      piece[f] = id;
+      for(std::size_t k = 0; k < pieces[id].size(); ++k)
+        for(auto h : halfedges_around_face(halfedge(pieces[id][k], tm), tm))
+        {
+          const face_descriptor g = face(opposite(h, tm), tm);
+          if(g == GT::null_face() || piece.count(g) || label(g) != label(f)) continue;
+          piece[g] = id;
+          pieces[id].push_back(g);
+        }
+    }
+    std::map<std::size_t, std::size_t> largest; // cell -> its largest piece
+    for(std::size_t i = 0; i < pieces.size(); ++i)
+    {
+      const std::size_t cell = label(pieces[i].front());
+      auto it = largest.find(cell);
+      if(it == largest.end() || pieces[it->second].size() < pieces[i].size()) largest[cell] = i;
+    }
+    bool changed = false;
+    for(std::size_t i = 0; i < pieces.size(); ++i)
+    {
+      const std::size_t cell = label(pieces[i].front());
+      if(largest[cell] == i) continue;
+      std::map<std::size_t, int> around;
+      for(face_descriptor f : pieces[i])
+        for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+        {
+          const face_descriptor g = face(opposite(h, tm), tm);
+          if(g != GT::null_face() && label(g) != cell) ++around[label(g)];
+        }
+      int most = 0;
+      std::size_t to = cell;
+      for(const auto& a : around) if(a.second > most) { most = a.second; to = a.first; }
+      if(to == cell) continue;
+      for(face_descriptor f : pieces[i]) label(f) = to;
+      changed = true;
+    }
+    if(!changed) return;
+  }
+}
 
 } // namespace internal
 
@@ -100,24 +233,10 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
     return true;
   };
 
-  // the cells of the layout by what they stand for
-  std::map<std::size_t, std::size_t> face_patch_of_region, fillet_of_edge, node_patch_of_node;
+  const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, np);
+  std::map<std::size_t, std::size_t> face_patch_of_region;
   for(std::size_t i = 0; i < layout.cells.size(); ++i)
-  {
-    const auto& c = layout.cells[i];
-    if(c.type == Cell_type::FACE_PATCH) face_patch_of_region[c.source] = i;
-    else if(c.type == Cell_type::FILLET) fillet_of_edge[c.source] = i;
-  }
-  // node patches by node: a node patch's source is one node of its group; its node
-  // curves name the nodes
-  for(std::size_t i = 0; i < layout.cells.size(); ++i)
-  {
-    const auto& c = layout.cells[i];
-    if(c.type != Cell_type::NODE_PATCH) continue;
-    node_patch_of_node[c.source] = i;
-    for(const auto& cycle : c.boundary)
-      for(const auto& u : cycle) node_patch_of_node[layout.curves[u.curve].node] = i;
-  }
+    if(layout.cells[i].type == Cell_type::FACE_PATCH) face_patch_of_region[layout.cells[i].source] = i;
   auto find = [&](const std::map<std::size_t, std::size_t>& m, std::size_t k) {
     auto it = m.find(k);
     return it == m.end() ? none : it->second;
@@ -126,33 +245,10 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
   // the pieces of every curve, per face
   std::vector<std::vector<Curve_piece>> pieces(num_faces(tm));
   const Plane_cut<TriangleMesh, std::decay_t<decltype(vpm)>, FT> cutter(tm, vpm);
-  for(const auto& c : layout.curves)
+  for(std::size_t ci = 0; ci < layout.curves.size(); ++ci)
   {
-    std::size_t left = none, right = none;
-    switch(c.type)
-    {
-      case Layout_curve_type::OFFSET:
-        left = find(face_patch_of_region, c.region);
-        right = find(fillet_of_edge, c.edge);
-        if(c.side == 1) std::swap(left, right);
-        break;
-      case Layout_curve_type::BORDER:
-        left = find(face_patch_of_region, c.region);
-        break;
-      case Layout_curve_type::NODE:
-        if(c.edge != none) { left = find(node_patch_of_node, c.node); right = find(fillet_of_edge, c.edge); }
-        else
-        {
-          // a split: the node patch is on the side of the node
-          left = find(node_patch_of_node, c.node);
-          right = find(face_patch_of_region, layout.offset_nodes[c.start].region);
-          const Vec3 a = point(c.locations.front()), b = point(c.locations.back());
-          const Vec3 mid = point(c.locations[c.locations.size() / 2]);
-          const Vec3 node = P(graph.nodes[c.node].vertex);
-          if(dot(cross(b - a, node - mid), normal(c.locations[c.locations.size() / 2].first)) < 0) std::swap(left, right);
-        }
-        break;
-    }
+    const auto& c = layout.curves[ci];
+    const std::size_t left = sides[ci].first, right = sides[ci].second;
     const std::size_t n = c.locations.size();
     const std::size_t segments = c.closed ? n : (n == 0 ? 0 : n - 1);
     for(std::size_t k = 0; k < segments; ++k)
@@ -276,6 +372,8 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
       for(face_descriptor g : component) label[get(fim, g)] = cell;
     }
   }
+  auto label_of = [&](face_descriptor f) -> std::size_t& { return label[get(fim, f)]; };
+  keep_cells_connected(tm, label_of);
   for(face_descriptor f : faces(tm))
   {
     const std::size_t l = label[get(fim, f)];

@@ -109,6 +109,7 @@ public:
     blend_curvature();
     make_offset_nodes();
     find_splits();
+    refine_offset_nodes();
     layout_.curves.clear();
     // offset curves: computed independently per (edge, side), then appended in order
     std::vector<std::pair<std::size_t, std::size_t>> jobs;
@@ -295,6 +296,79 @@ private:
       }
     }
     return Graph_traits::null_vertex();
+  }
+
+  // The tangency line of the side `side` of edge e near node n, as a line fitted to the
+  // points where rays from the feature curve enter the flat part, between 1.5 and 5
+  // fillet radii from the node (along the fillet, past the blur of the corner). False if
+  // there are too few.
+  bool tangency_line_near(std::size_t e, std::size_t side, std::size_t n, Vec3& origin, Vec3& direction) const
+  {
+    const auto& edge = graph_.edges[e];
+    const std::size_t r = side == 0 ? edge.left_region : edge.right_region;
+    const Polyline pl = polyline_of(e);
+    const double L = pl.length();
+    if(pl.p.size() < 2 || !(kappa_[e] > 0) || !(L > 0)) return false;
+    const double rad = 1 / kappa_[e];
+    const double from = std::min(1.5 * rad, 0.3 * L), to = std::min(5 * rad, 0.5 * L);
+    const bool at_start = edge.source_node == n;
+    std::vector<Vec3> hits;
+    const std::size_t samples = std::max<std::size_t>(4, std::size_t((to - from) / mean_edge_) + 1);
+    for(std::size_t k = 0; k < samples; ++k)
+    {
+      const double s = from + (to - from) * double(k) / double(samples - 1);
+      const auto start = ray_start(pl, at_start ? s : L - s, side);
+      const double d = shoot(start.first, start.second, r, 6 * rad);
+      if(std::isfinite(d)) hits.push_back(point(shoot_to(start.first, start.second, d)));
+    }
+    if(hits.size() < 3) return false;
+    Vec3 c;
+    for(const Vec3& q : hits) c += q / double(hits.size());
+    Sym3 cov;
+    for(const Vec3& q : hits) cov.add_outer(q - c, 1.);
+    Vec3 d = normalized(hits.back() - hits.front());
+    for(int it = 0; it < 20; ++it) d = normalized(cov.apply(d)); // power iteration: main axis
+    origin = c;
+    direction = d;
+    return squared_norm(d) > 0;
+  }
+
+  // Where two flat parts meet at a corner, the blurred curvature rounds the corner off and
+  // the nearest flat vertex lies inside the face, off the corner. The offset node then
+  // moves to the corner itself: the meeting point of the tangency lines of the two edges
+  // of the region at the node, when they meet at a clear angle and near the first guess.
+  void refine_offset_nodes()
+  {
+    for(auto& entry : offset_node_of_)
+    {
+      const std::size_t n = entry.first.first, r = entry.first.second;
+      if(is_split(n, r)) continue;
+      std::vector<std::pair<std::size_t, std::size_t>> bounding; // (edge, side)
+      for(std::size_t e : graph_.nodes[n].edges)
+      {
+        const auto& edge = graph_.edges[e];
+        if(edge.is_border() || edge.is_closed()) continue;
+        if(edge.left_region == r) bounding.emplace_back(e, 0);
+        else if(edge.right_region == r) bounding.emplace_back(e, 1);
+      }
+      if(bounding.size() != 2 || bounding[0].first == bounding[1].first) continue;
+      Vec3 o1, d1, o2, d2;
+      if(!tangency_line_near(bounding[0].first, bounding[0].second, n, o1, d1) ||
+         !tangency_line_near(bounding[1].first, bounding[1].second, n, o2, d2)) continue;
+      const double c = dot(d1, d2);
+      if(std::abs(c) > std::cos(30 * M_PI / 180)) continue; // nearly parallel: no clear corner
+      // the closest points of the two lines
+      const Vec3 w = o1 - o2;
+      const double b = c, dd = dot(d1, w), e = dot(d2, w);
+      const double den = 1 - b * b;
+      const double s1 = (b * e - dd) / den, s2 = (e - b * dd) / den;
+      const Vec3 corner = (o1 + d1 * s1 + o2 + d2 * s2) * 0.5;
+      auto& node = layout_.offset_nodes[entry.second];
+      if(distance(corner, point(node.location)) > 5 * mean_edge_) continue;
+      const Face_location l = projection_.project(corner);
+      if(region_of(l.first) != r) continue;
+      node.location = l;
+    }
   }
 
   // ---- splits (§4.3, figure 7 right) -------------------------------------------------

@@ -1,0 +1,374 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Step 7 of the pipeline: the layout curves inserted into the mesh, so that every cell of
+// the patch layout becomes an exact set of faces.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_SPLIT_ALONG_PATCH_LAYOUT_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_SPLIT_ALONG_PATCH_LAYOUT_H
+
+#include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
+#include <CGAL/Surface_mesh_patch_layout/label_faces.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <map>
+#include <queue>
+#include <set>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Inserts every curve of `layout` into `tm`, so that every cell becomes an exact set of
+faces, and labels the faces.
+
+Each curve is followed across the faces of the mesh; where it crosses an edge, the edge
+is split there (a crossing closer than `snap` times the edge length to a vertex of the
+edge, or to another crossing on it, uses that vertex or that crossing instead, so that no
+sliver triangles appear); the face between two consecutive crossings is split between
+them, and the pieces are triangulated. A curve vertex inside a face is replaced by the
+straight piece between the crossings around it (its curve is smooth at the scale of a
+face), except an end of a curve inside a face (an offset node made by a split), which
+moves to the nearest vertex of its face. New vertices lie on the edges of the input, so
+the cut mesh covers exactly the input surface.
+
+Faces are then labelled by flooding from the inserted curves, whose two sides are known
+cells (an offset curve separates its face patch from its fillet, a node curve its fillet
+or face patch from its node patch).
+
+\tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`
+\tparam FacePatchMap, FaceTypeMap, FaceSourceMap models of `WritablePropertyMap` from faces
+        to `std::size_t` (cell index), `Cell_type` and `std::size_t` (index of the input
+        face); they must accept the faces this function creates (as the property maps of
+        `CGAL::Surface_mesh` do)
+
+\param tm the triangle mesh the layout was computed on; it is modified
+\param graph its feature graph
+\param layout its patch layout
+\param face_patch receives the cell of every face of the cut mesh
+\param face_type receives the type of that cell
+\param source_face receives, for every face of the cut mesh, the index (in face order of
+       the input) of the input face it lies in
+\param snap the snapping tolerance, as a fraction of the edge length (default 0.1)
+
+\returns the number of curve pieces that could not be inserted (0 on a valid layout)
+*/
+template <class TriangleMesh, class FT, class FacePatchMap, class FaceTypeMap, class FaceSourceMap>
+std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                                     const Patch_layout<TriangleMesh, FT>& layout, FacePatchMap face_patch,
+                                     FaceTypeMap face_type, FaceSourceMap source_face, double snap = 0.1)
+{
+  using namespace internal;
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef Patch_layout<TriangleMesh, FT> Layout;
+  typedef typename Layout::Face_location Face_location;
+  const std::size_t none = Layout::none;
+
+  auto vpm = get(CGAL::vertex_point, tm);
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
+  auto P = [&](vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
+
+  // ---- before any change: input face indices, the labels of the input faces, the
+  // sides of the curves, and every curve as a chain of vertex and edge crossings
+  std::map<face_descriptor, std::size_t> input_index;
+  {
+    std::size_t i = 0;
+    for(face_descriptor f : faces(tm)) input_index[f] = i++;
+  }
+  std::vector<std::size_t> input_label(num_faces(tm));
+  std::vector<Cell_type> input_type(num_faces(tm));
+  {
+    std::map<face_descriptor, std::size_t> idx = input_index;
+    auto index = boost::make_assoc_property_map(idx);
+    label_faces_with_patch_layout(tm, graph, layout, boost::make_iterator_property_map(input_label.begin(), index),
+                                  boost::make_iterator_property_map(input_type.begin(), index),
+                                  CGAL::parameters::face_index_map(index));
+  }
+  const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, CGAL::parameters::default_values());
+
+  // a crossing: a vertex, or a point on an edge (halfedge h, at parameter t from source(h))
+  struct Crossing
+  {
+    vertex_descriptor vertex = GT::null_vertex();
+    halfedge_descriptor h = GT::null_halfedge();
+    double t = 0;
+  };
+  auto corners = [&](face_descriptor f) {
+    const halfedge_descriptor h = halfedge(f, tm);
+    return std::array<vertex_descriptor, 3>{source(h, tm), target(h, tm), target(next(h, tm), tm)};
+  };
+  auto normal = [&](face_descriptor f) {
+    const auto c = corners(f);
+    return normalized(cross(P(c[1]) - P(c[0]), P(c[2]) - P(c[0])));
+  };
+  auto in_face = [&](const Face_location& l, face_descriptor f) {
+    if(l.first == f) return true;
+    const auto cf = corners(f), cl = corners(l.first);
+    for(int k = 0; k < 3; ++k)
+      if(CGAL::to_double(l.second[k]) > 1e-12 && cl[k] != cf[0] && cl[k] != cf[1] && cl[k] != cf[2]) return false;
+    return true;
+  };
+  // the crossing of a location; `end` allows a point inside the face (moved to its nearest corner)
+  auto crossing_of = [&](const Face_location& l, bool end, bool& inside) {
+    const auto c = corners(l.first);
+    double w[3];
+    int zeros = 0;
+    for(int k = 0; k < 3; ++k) { w[k] = CGAL::to_double(l.second[k]); if(w[k] <= 1e-12) ++zeros; }
+    Crossing x;
+    inside = false;
+    if(zeros >= 2 || (zeros == 0 && end))
+    {
+      int best = 0;
+      for(int k = 1; k < 3; ++k) if(w[k] > w[best]) best = k;
+      x.vertex = c[best];
+      return x;
+    }
+    if(zeros == 0) { inside = true; return x; }
+    int z = 0;
+    while(w[z] > 1e-12) ++z;
+    // the edge opposite corner z: from corner z+1 to corner z+2
+    const vertex_descriptor a = c[(z + 1) % 3], b = c[(z + 2) % 3];
+    halfedge_descriptor h = halfedge(l.first, tm);
+    while(!(source(h, tm) == a && target(h, tm) == b)) h = next(h, tm);
+    x.h = h;
+    x.t = w[(z + 2) % 3] / (w[(z + 1) % 3] + w[(z + 2) % 3]);
+    return x;
+  };
+
+  const Plane_cut<TriangleMesh, decltype(vpm), FT> cutter(tm, vpm);
+  std::vector<std::vector<Crossing>> chains(layout.curves.size());
+  std::size_t failures = 0;
+  for(std::size_t ci = 0; ci < layout.curves.size(); ++ci)
+  {
+    const auto& c = layout.curves[ci];
+    const std::size_t n = c.locations.size();
+    if(n < 2) continue;
+    std::vector<Face_location> dense;
+    const std::size_t segments = c.closed ? n : n - 1;
+    for(std::size_t k = 0; k < segments; ++k)
+    {
+      const Face_location& a = c.locations[k];
+      const Face_location& b = c.locations[(k + 1) % n];
+      std::vector<Face_location> piece;
+      if(in_face(b, a.first) || in_face(a, b.first)) piece = {a, b};
+      else piece = cutter.cut(a, b, normal(a.first) + normal(b.first));
+      if(piece.empty()) { piece = {a, b}; ++failures; }
+      dense.insert(dense.end(), piece.begin() + (dense.empty() ? 0 : 1), piece.end());
+    }
+    for(std::size_t k = 0; k < dense.size(); ++k)
+    {
+      const bool end = !c.closed && (k == 0 || k + 1 == dense.size());
+      bool inside = false;
+      const Crossing x = crossing_of(dense[k], end, inside);
+      if(!inside) chains[ci].push_back(x);
+    }
+    if(c.closed && chains[ci].size() > 1) chains[ci].push_back(chains[ci].front());
+  }
+
+  // ---- crossings per edge, snapped to vertices and to each other
+  std::map<edge_descriptor, std::vector<double>> along; // parameters from source(halfedge(e))
+  auto canonical = [&](const Crossing& x, double& t) {
+    const halfedge_descriptor hc = halfedge(edge(x.h, tm), tm);
+    t = hc == x.h ? x.t : 1 - x.t;
+    return edge(x.h, tm);
+  };
+  for(auto& chain : chains)
+    for(Crossing& x : chain)
+    {
+      if(x.h == GT::null_halfedge()) continue;
+      if(x.t < snap) { x.vertex = source(x.h, tm); x.h = GT::null_halfedge(); continue; }
+      if(x.t > 1 - snap) { x.vertex = target(x.h, tm); x.h = GT::null_halfedge(); continue; }
+      double t;
+      along[canonical(x, t)].push_back(t);
+    }
+  std::map<edge_descriptor, std::vector<std::pair<double, vertex_descriptor>>> inserted;
+  for(auto& ea : along)
+  {
+    std::vector<double>& ts = ea.second;
+    std::sort(ts.begin(), ts.end());
+    std::vector<double> merged;
+    for(double t : ts)
+      if(merged.empty() || t - merged.back() > snap) merged.push_back(t);
+    // split from the far end: each split leaves the part next to the source to split again
+    halfedge_descriptor h = halfedge(ea.first, tm);
+    const Vec3 a = P(source(h, tm)), b = P(target(h, tm));
+    std::vector<std::pair<double, vertex_descriptor>> vs;
+    for(std::size_t k = merged.size(); k-- > 0;)
+    {
+      const halfedge_descriptor hn = CGAL::Euler::split_edge(h, tm);
+      const Vec3 q = a * (1 - merged[k]) + b * merged[k];
+      put(vpm, target(hn, tm), Point(q.x, q.y, q.z));
+      vs.emplace_back(merged[k], target(hn, tm));
+      h = hn;
+    }
+    inserted[ea.first] = vs;
+  }
+  auto vertex_of = [&](const Crossing& x) {
+    if(x.h == GT::null_halfedge()) return x.vertex;
+    double t;
+    const edge_descriptor e = canonical(x, t);
+    vertex_descriptor best = GT::null_vertex();
+    double d = 2;
+    for(const auto& tv : inserted[e]) if(std::abs(tv.first - t) < d) { d = std::abs(tv.first - t); best = tv.second; }
+    return best;
+  };
+
+  // the shortest path of mesh edges from a to b (as halfedges from a towards b), searched
+  // near a only; empty if b is not close
+  auto edge_path = [&](vertex_descriptor a, vertex_descriptor b) {
+    std::map<vertex_descriptor, double> dist;
+    std::map<vertex_descriptor, halfedge_descriptor> via;
+    typedef std::pair<double, vertex_descriptor> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> q;
+    dist[a] = 0;
+    q.emplace(0., a);
+    std::size_t settled = 0;
+    std::vector<halfedge_descriptor> path;
+    while(!q.empty() && settled < 200)
+    {
+      const Entry top = q.top();
+      q.pop();
+      if(top.first > dist[top.second]) continue;
+      ++settled;
+      if(top.second == b)
+      {
+        for(vertex_descriptor v = b; v != a; v = source(via[v], tm)) path.push_back(via[v]);
+        std::reverse(path.begin(), path.end());
+        return path;
+      }
+      for(halfedge_descriptor h : halfedges_around_source(top.second, tm))
+      {
+        const vertex_descriptor w = target(h, tm);
+        const double d = top.first + distance(P(top.second), P(w));
+        auto it = dist.find(w);
+        if(it == dist.end() || d < it->second) { dist[w] = d; via[w] = h; q.emplace(d, w); }
+      }
+    }
+    return path;
+  };
+
+  // ---- the source of every face, kept through the splits
+  std::map<face_descriptor, std::size_t> origin = input_index;
+
+  // ---- connect consecutive crossings: along an edge, or by splitting their face
+  std::map<halfedge_descriptor, std::size_t> curve_halfedge; // halfedge along a curve -> curve
+  for(std::size_t ci = 0; ci < chains.size(); ++ci)
+  {
+    std::vector<vertex_descriptor> vs;
+    for(const Crossing& x : chains[ci])
+    {
+      const vertex_descriptor v = vertex_of(x);
+      if(v != GT::null_vertex() && (vs.empty() || vs.back() != v)) vs.push_back(v);
+    }
+    for(std::size_t k = 0; k + 1 < vs.size(); ++k)
+    {
+      const vertex_descriptor a = vs[k], b = vs[k + 1];
+      halfedge_descriptor found = GT::null_halfedge();
+      for(halfedge_descriptor h : halfedges_around_target(halfedge(b, tm), tm))
+        if(source(h, tm) == a) { found = h; break; }
+      if(found == GT::null_halfedge())
+      {
+        // a face around a that has b on its boundary
+        halfedge_descriptor ha = GT::null_halfedge(), hb = GT::null_halfedge();
+        for(halfedge_descriptor h : halfedges_around_target(halfedge(a, tm), tm))
+        {
+          if(face(h, tm) == GT::null_face()) continue;
+          for(halfedge_descriptor g : halfedges_around_face(h, tm))
+            if(target(g, tm) == b) { ha = h; hb = g; break; }
+          if(ha != GT::null_halfedge()) break;
+        }
+        if(ha == GT::null_halfedge())
+        {
+          // no face holds both (a snap moved one of them): follow the shortest path of
+          // existing edges between them, so that the cells still close
+          const std::vector<halfedge_descriptor> path = edge_path(a, b);
+          if(path.empty()) { ++failures; continue; }
+          for(halfedge_descriptor h : path) curve_halfedge[h] = ci;
+          continue;
+        }
+        const face_descriptor f = face(ha, tm);
+        const std::size_t src = origin[f];
+        const halfedge_descriptor nh = CGAL::Euler::split_face(ha, hb, tm); // from a to b
+        origin[face(nh, tm)] = src;
+        origin[face(opposite(nh, tm), tm)] = src;
+        found = nh;
+        if(source(found, tm) != a) found = opposite(found, tm);
+      }
+      curve_halfedge[found] = ci;
+    }
+  }
+
+  // ---- triangulate the split faces, keeping their sources
+  struct Source_visitor : public CGAL::Polygon_mesh_processing::Triangulate_faces::Default_visitor<TriangleMesh>
+  {
+    std::map<face_descriptor, std::size_t>* origin;
+    std::size_t current = 0;
+    void before_subface_creations(face_descriptor f) { current = (*origin)[f]; }
+    void after_subface_created(face_descriptor f) { (*origin)[f] = current; }
+  };
+  Source_visitor visitor;
+  visitor.origin = &origin;
+  CGAL::Polygon_mesh_processing::triangulate_faces(tm, CGAL::parameters::visitor(visitor));
+
+  // ---- labels: flood from the curves' sides, the rest from the input labels
+  std::map<face_descriptor, std::size_t> label;
+  std::deque<face_descriptor> queue;
+  auto seed = [&](face_descriptor f, std::size_t cell) {
+    if(f == GT::null_face() || cell == none || label.count(f)) return;
+    label[f] = cell;
+    queue.push_back(f);
+  };
+  std::set<edge_descriptor> constrained;
+  for(const auto& hc : curve_halfedge) constrained.insert(edge(hc.first, tm));
+  for(const auto& hc : curve_halfedge)
+  {
+    seed(face(hc.first, tm), sides[hc.second].first);
+    seed(face(opposite(hc.first, tm), tm), sides[hc.second].second);
+  }
+  while(!queue.empty())
+  {
+    const face_descriptor f = queue.front();
+    queue.pop_front();
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+      if(!constrained.count(edge(h, tm))) seed(face(opposite(h, tm), tm), label[f]);
+  }
+  for(face_descriptor f : faces(tm))
+    if(!label.count(f)) label[f] = input_label[origin.count(f) ? origin[f] : 0];
+  auto label_of = [&](face_descriptor f) -> std::size_t& { return label[f]; };
+  keep_cells_connected(tm, label_of);
+  for(face_descriptor f : faces(tm))
+  {
+    const std::size_t src = origin.count(f) ? origin[f] : 0;
+    const std::size_t cell = label[f];
+    put(face_patch, f, cell);
+    put(face_type, f, layout.cells[cell].type);
+    put(source_face, f, src);
+  }
+  return failures;
+}
+
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif

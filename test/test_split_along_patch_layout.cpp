@@ -1,0 +1,192 @@
+// Cells of the patch layout as faces of the mesh, against the B-rep ground truth: the cut
+// mesh covers the input exactly, every face knows its input face, cells match B-rep
+// surfaces; and the labelling of the input faces without cutting.
+
+#include "cad_parts.h"
+
+#include <CGAL/Surface_mesh_patch_layout/label_faces.h>
+#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <vector>
+
+namespace PL = CGAL::Surface_mesh_patch_layout;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using cad::Mesh;
+typedef cad::K K;
+typedef Mesh::Face_index face_descriptor;
+
+namespace {
+
+struct Scores
+{
+  double type_share = 0;      // area share whose cell type is the B-rep class
+  std::size_t surfaces = 0;   // B-rep surfaces with a defined answer
+  std::size_t matched = 0;    // matched one to one by a cell with IoU > 0.8
+};
+
+// `source[f]` is the input face (with its ground truth) of face f of `m`
+Scores score(const cad::Part& p, const Mesh& m, const std::vector<std::size_t>& source,
+             const std::vector<std::size_t>& patch, const std::vector<PL::Cell_type>& type)
+{
+  Scores s;
+  double total = 0, right = 0;
+  std::map<int, double> surface_area;
+  std::map<std::size_t, double> patch_area;
+  std::map<std::pair<int, std::size_t>, double> both;
+  for(face_descriptor f : m.faces())
+  {
+    const std::size_t src = source[f];
+    if(p.brep_class[src] == cad::CUT_OPEN) continue;
+    const double a = PMP::face_area(f, m);
+    total += a;
+    if(int(type[f]) == p.brep_class[src]) right += a;
+    surface_area[p.surface[src]] += a;
+    patch_area[patch[f]] += a;
+    both[{p.surface[src], patch[f]}] += a;
+  }
+  s.type_share = right / total;
+  s.surfaces = surface_area.size();
+  std::set<std::size_t> used;
+  for(const auto& sa : surface_area)
+    for(const auto& pa : patch_area)
+    {
+      auto it = both.find({sa.first, pa.first});
+      if(it == both.end()) continue;
+      if(it->second / (sa.second + pa.second - it->second) > 0.8 && used.insert(pa.first).second) { ++s.matched; break; }
+    }
+  return s;
+}
+
+bool cells_connected(const Mesh& m, const std::vector<std::size_t>& patch)
+{
+  std::vector<char> seen(m.number_of_faces(), 0);
+  std::set<std::size_t> started;
+  for(face_descriptor f : m.faces())
+  {
+    if(seen[f]) continue;
+    if(!started.insert(patch[f]).second) return false; // a second piece of this cell
+    std::vector<face_descriptor> stack(1, f);
+    seen[f] = 1;
+    while(!stack.empty())
+    {
+      const face_descriptor x = stack.back();
+      stack.pop_back();
+      for(auto h : halfedges_around_face(m.halfedge(x), m))
+      {
+        const face_descriptor y = m.face(m.opposite(h));
+        if(y != Mesh::null_face() && !seen[y] && patch[y] == patch[x]) { seen[y] = 1; stack.push_back(y); }
+      }
+    }
+  }
+  return true;
+}
+
+struct Cut_result
+{
+  Mesh mesh;
+  std::vector<std::size_t> patch, source;
+  std::vector<PL::Cell_type> type;
+  std::size_t not_inserted = 0;
+  std::size_t cells = 0;
+};
+
+Cut_result cut(const Mesh& input)
+{
+  Cut_result r;
+  r.mesh = input;
+  std::vector<std::size_t> region(input.number_of_faces());
+  const auto g = PL::compute_feature_graph(r.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, r.mesh)));
+  const auto layout = PL::compute_patch_layout(r.mesh, g);
+  r.cells = layout.cells.size();
+  auto patch = r.mesh.add_property_map<face_descriptor, std::size_t>("f:patch").first;
+  auto type = r.mesh.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
+  auto source = r.mesh.add_property_map<face_descriptor, std::size_t>("f:source").first;
+  r.not_inserted = PL::split_along_patch_layout(r.mesh, g, layout, patch, type, source);
+  for(face_descriptor f : r.mesh.faces())
+  {
+    r.patch.push_back(patch[f]);
+    r.type.push_back(type[f]);
+    r.source.push_back(source[f]);
+  }
+  return r;
+}
+
+} // namespace
+
+TEST(SplitAlongPatchLayout, CoversTheInputExactlyAndKnowsTheSourceFaces)
+{
+  const cad::Part p = cad::load("small_bracket");
+  const Cut_result r = cut(p.mesh);
+  EXPECT_EQ(r.not_inserted, 0u);
+  EXPECT_GT(r.mesh.number_of_faces(), p.mesh.number_of_faces());
+  EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
+  EXPECT_TRUE(CGAL::is_triangle_mesh(r.mesh));
+  EXPECT_TRUE(CGAL::is_closed(r.mesh));
+  // every vertex on the input surface, every face inside its source face
+  typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(faces(p.mesh).first, faces(p.mesh).second, p.mesh);
+  tree.accelerate_distance_queries();
+  const CGAL::Bbox_3 b = PMP::bbox(p.mesh);
+  const double diag = std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) + CGAL::square(b.zmax() - b.zmin()));
+  for(auto v : r.mesh.vertices()) ASSERT_LT(std::sqrt(tree.squared_distance(r.mesh.point(v))), 1e-9 * diag);
+  std::vector<face_descriptor> input_faces(p.mesh.faces().begin(), p.mesh.faces().end());
+  for(face_descriptor f : r.mesh.faces())
+  {
+    ASSERT_LT(r.source[f], input_faces.size());
+    const auto h = p.mesh.halfedge(input_faces[r.source[f]]);
+    const K::Triangle_3 t(p.mesh.point(p.mesh.source(h)), p.mesh.point(p.mesh.target(h)), p.mesh.point(p.mesh.target(p.mesh.next(h))));
+    const auto g = r.mesh.halfedge(f);
+    const K::Point_3 c = CGAL::centroid(r.mesh.point(r.mesh.source(g)), r.mesh.point(r.mesh.target(g)), r.mesh.point(r.mesh.target(r.mesh.next(g))));
+    ASSERT_LT(std::sqrt(CGAL::squared_distance(c, t)), 1e-9 * diag) << "face " << f << " is not in its source face";
+  }
+  // every face in one cell, every cell one connected set of faces
+  for(std::size_t x : r.patch) ASSERT_LT(x, r.cells);
+  EXPECT_TRUE(cells_connected(r.mesh, r.patch));
+}
+
+TEST(SplitAlongPatchLayout, CellsMatchTheBrepOnTheBox)
+{
+  const cad::Part p = cad::load("small_box");
+  const Cut_result r = cut(p.mesh);
+  const Scores s = score(p, r.mesh, r.source, r.patch, r.type);
+  RecordProperty("type_share", std::to_string(s.type_share));
+  EXPECT_GE(s.type_share, 0.97);
+  EXPECT_EQ(s.matched, s.surfaces);
+  EXPECT_TRUE(cells_connected(r.mesh, r.patch));
+}
+
+TEST(SplitAlongPatchLayout, NoisyBoxTypeShare)
+{
+  const cad::Part p = cad::load("small_box_noisy");
+  const Cut_result r = cut(p.mesh);
+  const Scores s = score(p, r.mesh, r.source, r.patch, r.type);
+  EXPECT_GE(s.type_share, 0.95);
+  EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
+}
+
+TEST(LabelFaces, EveryInputFaceInOneCellWithoutChangingTheMesh)
+{
+  const cad::Part p = cad::load("small_box");
+  std::vector<std::size_t> region(p.mesh.number_of_faces());
+  const auto g = PL::compute_feature_graph(p.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh)));
+  const auto layout = PL::compute_patch_layout(p.mesh, g);
+  std::vector<std::size_t> patch(p.mesh.number_of_faces(), std::size_t(-1)), source(p.mesh.number_of_faces());
+  std::vector<PL::Cell_type> type(p.mesh.number_of_faces());
+  PL::label_faces_with_patch_layout(p.mesh, g, layout, boost::make_iterator_property_map(patch.begin(), get(boost::face_index, p.mesh)),
+                                    boost::make_iterator_property_map(type.begin(), get(boost::face_index, p.mesh)));
+  for(face_descriptor f : p.mesh.faces()) { ASSERT_LT(patch[f], layout.cells.size()); source[f] = f; }
+  const Scores s = score(p, p.mesh, source, patch, type);
+  RecordProperty("type_share", std::to_string(s.type_share));
+  EXPECT_GE(s.type_share, 0.95); // whole faces only: a band of half a face along every curve is off
+}
