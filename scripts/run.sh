@@ -32,6 +32,7 @@ case "$mode" in
     cmake --build "$build" --target patch_layout -j "$jobs"
     mkdir -p "$root/out"
     "$build/examples/patch_layout" "$root/data/demo_box.off" -o "$root/out/demo_box.patches.ply" \
+      --curves "$root/out/demo_box.curves.polylines.txt" \
       --report "$root/out/demo_box.report.json" --curvature "$root/out/demo_box.curvature.ply"
     echo "outputs in $root/out/"
     ;;
