@@ -41,6 +41,21 @@ def bracket_part(radius):
     return build
 
 
+def gable_part(radius):
+    """A block with a shallow gable roof: on the front and back faces the two roof
+    fillets meet at about 160 degrees, where the offset node splits (paper, figure 7)."""
+    def build():
+        occ = gmsh.model.occ
+        pts = [occ.addPoint(x, 0, z) for x, z in [(0, 0), (3, 0), (3, 1), (1.5, 1.25), (0, 1)]]
+        lines = [occ.addLine(pts[k], pts[(k + 1) % 5]) for k in range(5)]
+        face = occ.addPlaneSurface([occ.addCurveLoop(lines)])
+        out = occ.extrude([(2, face)], 0, 2, 0)
+        occ.synchronize()
+        volume = [tag for dim, tag in out if dim == 3][0]
+        fillet_every_edge(volume, radius)
+    return build
+
+
 def slot_part(radius):
     def build():
         block = gmsh.model.occ.addBox(0, 0, 0, 3, 1.6, 1.4)
@@ -77,6 +92,7 @@ PARTS = {
     "small_slot": (slot_part(0.15), 0.033, {}),
     "small_tapered": (tapered_part(0.12, 0.35), 0.05, {}),
     "small_tray": (slot_part(0.15), 0.045, {"open_bottom": True}),
+    "small_gable": (gable_part(0.2), 0.05, {}),
 }
 
 

@@ -282,3 +282,18 @@ TEST(PatchLayout, BadParametersThrow)
   std::vector<PL::Feature_curve<Mesh, K::FT>> too_few(curves.begin(), curves.end() - 1);
   EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, too_few), PL::Invalid_input);
 }
+
+TEST(PatchLayout, OffsetNodesSplitWhereFeatureEdgesRunStraightOn)
+{
+  // the gable roof's two fillets meet the front (and the back) face at about 160 degrees:
+  // there the front face's offset node is split in two (paper, figure 7 right), joined
+  // by a node curve; at the other corners (90 degrees) it is not
+  const cad::Part p = cad::load("small_gable");
+  const Layout L = run(p.mesh).layout;
+  std::size_t halves = 0, split_curves = 0;
+  for(const auto& o : L.offset_nodes) halves += (o.edge != Layout::none);
+  for(const auto& c : L.curves) split_curves += (c.type == PL::Layout_curve_type::NODE && c.edge == Layout::none);
+  EXPECT_EQ(halves, 4u);
+  EXPECT_EQ(split_curves, 2u);
+  EXPECT_EQ(L.number_of_cells(PL::Cell_type::NODE_PATCH), p.count(cad::NODE_BLEND));
+}
