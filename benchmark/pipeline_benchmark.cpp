@@ -10,7 +10,9 @@
 
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
+#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
+#include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -43,6 +45,8 @@ struct Part
   std::vector<Curvatures> vertex_curv, face_curv;
   std::vector<std::size_t> initial, region;
   PL::Feature_graph<Mesh> graph;
+  std::vector<PL::Feature_curve<Mesh, K::FT>> curves;
+  PL::Patch_layout<Mesh, K::FT> layout;
 };
 
 auto vmap(Part& p) { return boost::make_iterator_property_map(p.vertex_curv.begin(), get(boost::vertex_index, p.mesh)); }
@@ -67,6 +71,11 @@ std::unique_ptr<Part> load(const std::string& path)
   p->region = p->initial;
   PL::grow_regions(p->mesh, rmap(p->region, p->mesh), CGAL::parameters::face_curvature_map(fmap(*p)));
   p->graph = PL::extract_feature_graph(p->mesh, rmap(p->region, p->mesh));
+  for(std::size_t r = 0; r < p->graph.regions.size(); ++r) // the initial faces, as compute_feature_graph gives them
+    for(auto f : p->mesh.faces())
+      if(p->initial[f] == r) p->graph.regions[r].initial_faces.push_back(f);
+  p->curves = PL::smooth_feature_curves(p->mesh, p->graph, CGAL::parameters::face_curvature_map(fmap(*p)));
+  p->layout = PL::compute_patch_layout(p->mesh, p->graph, p->curves, CGAL::parameters::face_curvature_map(fmap(*p)));
   return p;
 }
 
@@ -124,6 +133,29 @@ int main(int argc, char** argv)
     register_stage("5_smooth_feature_curves", p, [](Part& q) {
       auto curves = PL::smooth_feature_curves(q.mesh, q.graph, CGAL::parameters::face_curvature_map(fmap(q)));
       benchmark::DoNotOptimize(curves.data());
+    });
+    register_stage("6_patch_layout", p, [](Part& q) {
+      auto layout = PL::compute_patch_layout(q.mesh, q.graph, q.curves, CGAL::parameters::face_curvature_map(fmap(q)));
+      benchmark::DoNotOptimize(layout.curves.data());
+    });
+    register_stage("7_split_along_patch_layout", p, [](Part& q) {
+      Mesh m = q.mesh;
+      auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+      auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+      auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
+      PL::split_along_patch_layout(m, q.graph, q.layout, patch, type, source);
+      benchmark::DoNotOptimize(m.number_of_faces());
+    });
+    register_stage("all_whole_pipeline", p, [](Part& q) {
+      Mesh m = q.mesh;
+      std::vector<std::size_t> r(m.number_of_faces());
+      auto g = PL::compute_feature_graph(m, rmap(r, m));
+      auto layout = PL::compute_patch_layout(m, g);
+      auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+      auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+      auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
+      PL::split_along_patch_layout(m, g, layout, patch, type, source);
+      benchmark::DoNotOptimize(m.number_of_faces());
     });
     register_stage("1-4_compute_feature_graph", p, [](Part& q) {
       std::vector<std::size_t> r(q.mesh.number_of_faces());

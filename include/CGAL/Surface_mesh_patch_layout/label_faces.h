@@ -118,23 +118,25 @@ void keep_cells_connected(const TriangleMesh& tm, LabelOf& label)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::face_descriptor face_descriptor;
+  const std::size_t unset = std::size_t(-1);
+  auto piece = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
   for(int round = 0; round < 8; ++round)
   {
     // the connected pieces of every cell
-    std::map<face_descriptor, std::size_t> piece;
+    for(face_descriptor f : faces(tm)) put(piece, f, unset);
     std::vector<std::vector<face_descriptor>> pieces;
     for(face_descriptor f : faces(tm))
     {
-      if(piece.count(f)) continue;
+      if(get(piece, f) != unset) continue;
       const std::size_t id = pieces.size();
       pieces.emplace_back(1, f);
-      piece[f] = id;
+      put(piece, f, id);
       for(std::size_t k = 0; k < pieces[id].size(); ++k)
         for(auto h : halfedges_around_face(halfedge(pieces[id][k], tm), tm))
         {
           const face_descriptor g = face(opposite(h, tm), tm);
-          if(g == GT::null_face() || piece.count(g) || label(g) != label(f)) continue;
-          piece[g] = id;
+          if(g == GT::null_face() || get(piece, g) != unset || label(g) != label(f)) continue;
+          put(piece, g, id);
           pieces[id].push_back(g);
         }
     }

@@ -269,7 +269,14 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   };
 
   // ---- the source of every face, kept through the splits
-  std::map<face_descriptor, std::size_t> origin = input_index;
+  auto origin_map = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  for(const auto& fi : input_index) put(origin_map, fi.first, fi.second);
+  struct Origin
+  {
+    decltype(origin_map) map;
+    std::size_t operator[](face_descriptor f) const { return get(map, f); }
+    void set(face_descriptor f, std::size_t i) { put(map, f, i); }
+  } origin{origin_map};
 
   // ---- connect consecutive crossings: along an edge, or by splitting their face
   std::map<halfedge_descriptor, std::size_t> curve_halfedge; // halfedge along a curve -> curve
@@ -310,8 +317,8 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
         const face_descriptor f = face(ha, tm);
         const std::size_t src = origin[f];
         const halfedge_descriptor nh = CGAL::Euler::split_face(ha, hb, tm); // from a to b
-        origin[face(nh, tm)] = src;
-        origin[face(opposite(nh, tm), tm)] = src;
+        origin.set(face(nh, tm), src);
+        origin.set(face(opposite(nh, tm), tm), src);
         found = nh;
         if(source(found, tm) != a) found = opposite(found, tm);
       }
@@ -322,21 +329,22 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   // ---- triangulate the split faces, keeping their sources
   struct Source_visitor : public CGAL::Polygon_mesh_processing::Triangulate_faces::Default_visitor<TriangleMesh>
   {
-    std::map<face_descriptor, std::size_t>* origin;
+    Origin* origin;
     std::size_t current = 0;
     void before_subface_creations(face_descriptor f) { current = (*origin)[f]; }
-    void after_subface_created(face_descriptor f) { (*origin)[f] = current; }
+    void after_subface_created(face_descriptor f) { origin->set(f, current); }
   };
   Source_visitor visitor;
   visitor.origin = &origin;
   CGAL::Polygon_mesh_processing::triangulate_faces(tm, CGAL::parameters::visitor(visitor));
 
   // ---- labels: flood from the curves' sides, the rest from the input labels
-  std::map<face_descriptor, std::size_t> label;
+  auto label_map = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  for(face_descriptor f : faces(tm)) put(label_map, f, none);
   std::deque<face_descriptor> queue;
   auto seed = [&](face_descriptor f, std::size_t cell) {
-    if(f == GT::null_face() || cell == none || label.count(f)) return;
-    label[f] = cell;
+    if(f == GT::null_face() || cell == none || get(label_map, f) != none) return;
+    put(label_map, f, cell);
     queue.push_back(f);
   };
   std::set<edge_descriptor> constrained;
@@ -351,16 +359,26 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     const face_descriptor f = queue.front();
     queue.pop_front();
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
-      if(!constrained.count(edge(h, tm))) seed(face(opposite(h, tm), tm), label[f]);
+      if(!constrained.count(edge(h, tm))) seed(face(opposite(h, tm), tm), get(label_map, f));
   }
   for(face_descriptor f : faces(tm))
-    if(!label.count(f)) label[f] = input_label[origin.count(f) ? origin[f] : 0];
-  auto label_of = [&](face_descriptor f) -> std::size_t& { return label[f]; };
+    if(get(label_map, f) == none) put(label_map, f, input_label[origin[f]]);
+  struct Label_ref
+  {
+    decltype(label_map)* map;
+    struct Ref
+    {
+      decltype(label_map)* map; face_descriptor f;
+      operator std::size_t() const { return get(*map, f); }
+      Ref& operator=(std::size_t v) { put(*map, f, v); return *this; }
+    };
+    Ref operator()(face_descriptor f) const { return Ref{map, f}; }
+  } label_of{&label_map};
   keep_cells_connected(tm, label_of);
   for(face_descriptor f : faces(tm))
   {
-    const std::size_t src = origin.count(f) ? origin[f] : 0;
-    const std::size_t cell = label[f];
+    const std::size_t src = origin[f];
+    const std::size_t cell = get(label_map, f);
     put(face_patch, f, cell);
     put(face_type, f, layout.cells[cell].type);
     put(source_face, f, src);
