@@ -9,6 +9,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
@@ -213,27 +214,12 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  auto P = [&](vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
-  auto corners = [&](face_descriptor f) {
-    const halfedge_descriptor h = halfedge(f, tm);
-    return std::array<vertex_descriptor, 3>{source(h, tm), target(h, tm), target(next(h, tm), tm)};
-  };
-  auto point = [&](const Face_location& l) {
-    const auto c = corners(l.first);
-    return P(c[0]) * CGAL::to_double(l.second[0]) + P(c[1]) * CGAL::to_double(l.second[1]) + P(c[2]) * CGAL::to_double(l.second[2]);
-  };
-  auto normal = [&](face_descriptor f) {
-    const auto c = corners(f);
-    return normalized(cross(P(c[1]) - P(c[0]), P(c[2]) - P(c[0])));
-  };
-  // whether the point of l lies in the closure of face f
-  auto in_face = [&](const Face_location& l, face_descriptor f) {
-    if(l.first == f) return true;
-    const auto cf = corners(f), cl = corners(l.first);
-    for(int k = 0; k < 3; ++k)
-      if(CGAL::to_double(l.second[k]) > 1e-12 && cl[k] != cf[0] && cl[k] != cf[1] && cl[k] != cf[2]) return false;
-    return true;
-  };
+  const Face_geometry<TriangleMesh, std::decay_t<decltype(vpm)>> geometry(tm, vpm);
+  auto P = [&](vertex_descriptor v) { return geometry.point(v); };
+  auto corners = [&](face_descriptor f) { return geometry.corners(f); };
+  auto point = [&](const Face_location& l) { return geometry.point(l); };
+  auto normal = [&](face_descriptor f) { return geometry.normal(f); };
+  auto in_face = [&](const Face_location& l, face_descriptor f) { return geometry.contains(f, l); };
 
   const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, np);
   std::map<std::size_t, std::size_t> face_patch_of_region;

@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
@@ -114,21 +115,10 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     halfedge_descriptor h = GT::null_halfedge();
     double t = 0;
   };
-  auto corners = [&](face_descriptor f) {
-    const halfedge_descriptor h = halfedge(f, tm);
-    return std::array<vertex_descriptor, 3>{source(h, tm), target(h, tm), target(next(h, tm), tm)};
-  };
-  auto normal = [&](face_descriptor f) {
-    const auto c = corners(f);
-    return normalized(cross(P(c[1]) - P(c[0]), P(c[2]) - P(c[0])));
-  };
-  auto in_face = [&](const Face_location& l, face_descriptor f) {
-    if(l.first == f) return true;
-    const auto cf = corners(f), cl = corners(l.first);
-    for(int k = 0; k < 3; ++k)
-      if(CGAL::to_double(l.second[k]) > 1e-12 && cl[k] != cf[0] && cl[k] != cf[1] && cl[k] != cf[2]) return false;
-    return true;
-  };
+  const Face_geometry<TriangleMesh, decltype(vpm)> geometry(tm, vpm);
+  auto corners = [&](face_descriptor f) { return geometry.corners(f); };
+  auto normal = [&](face_descriptor f) { return geometry.normal(f); };
+  auto in_face = [&](const Face_location& l, face_descriptor f) { return geometry.contains(f, l); };
   // the crossing of a location; `end` allows a point inside the face (moved to its nearest corner)
   auto crossing_of = [&](const Face_location& l, bool end, bool& inside) {
     const auto c = corners(l.first);

@@ -7,6 +7,7 @@
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_PLANE_CUT_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_PLANE_CUT_H
 
+#include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
@@ -31,7 +32,7 @@ public:
   typedef typename Graph_traits::face_descriptor face_descriptor;
   typedef CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT> Face_location;
 
-  Plane_cut(const TriangleMesh& tm, VertexPointMap vpm) : tm_(tm), vpm_(vpm) {}
+  Plane_cut(const TriangleMesh& tm, VertexPointMap vpm) : tm_(tm), geometry_(tm, vpm) {}
 
   // The cut from `from` to `to` by the plane through both that contains `normal_hint`
   // (the mean of the surface normals there, as §4.3 says). The result starts with
@@ -104,36 +105,10 @@ public:
   }
 
 private:
-  Vec3 point(vertex_descriptor v) const { return Vec3::from(get(vpm_, v)); }
-
-  vertex_descriptor corner(face_descriptor f, int k) const
-  {
-    const halfedge_descriptor h = halfedge(f, tm_);
-    return k == 0 ? source(h, tm_) : (k == 1 ? target(h, tm_) : target(next(h, tm_), tm_));
-  }
-
-  Vec3 point(const Face_location& l) const
-  {
-    Vec3 p;
-    for(int k = 0; k < 3; ++k) p += point(corner(l.first, k)) * CGAL::to_double(l.second[k]);
-    return p;
-  }
-
-  // whether the point of `l` lies in face f (its own face, or a face sharing its vertex or edge)
-  bool contains(face_descriptor f, const Face_location& l) const
-  {
-    if(l.first == f) return true;
-    // the corners of l's face that carry weight must all be corners of f
-    for(int k = 0; k < 3; ++k)
-    {
-      if(CGAL::to_double(l.second[k]) <= 1e-12) continue;
-      const vertex_descriptor v = corner(l.first, k);
-      bool in = false;
-      for(int j = 0; j < 3; ++j) in = in || corner(f, j) == v;
-      if(!in) return false;
-    }
-    return true;
-  }
+  Vec3 point(vertex_descriptor v) const { return geometry_.point(v); }
+  Vec3 point(const Face_location& l) const { return geometry_.point(l); }
+  vertex_descriptor corner(face_descriptor f, int k) const { return geometry_.corners(f)[std::size_t(k)]; }
+  bool contains(face_descriptor f, const Face_location& l) const { return geometry_.contains(f, l); }
 
   Face_location location_on_edge(halfedge_descriptor h, const Vec3& q) const
   {
@@ -152,7 +127,7 @@ private:
   }
 
   const TriangleMesh& tm_;
-  VertexPointMap vpm_;
+  Face_geometry<TriangleMesh, VertexPointMap> geometry_;
 };
 
 } // namespace internal
