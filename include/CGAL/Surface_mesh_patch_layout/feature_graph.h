@@ -330,19 +330,14 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   using parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  internal::check_input_mesh(tm, vpm, "compute_feature_graph");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-
-  const std::vector<internal::Principal_frame> curv = internal::face_curvatures_of(tm, np);
-  const std::vector<double> area = internal::face_areas(tm, vpm, fim);
-  const double h = internal::mean_edge_length(tm, vpm);
-  const double tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold),
-                                      internal::otsu_flatness_threshold(curv, area, h));
-  const double min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * h * h);
-
-  std::vector<std::size_t> label;
-  const std::size_t n_initial = internal::label_flat_components(tm, fim, curv, area, tau, min_area, label);
-  std::vector<std::size_t> initial = label;
+  const internal::Flat_parts flat = internal::flat_parts(tm, vpm, fim, np, "compute_feature_graph");
+  const std::vector<internal::Principal_frame>& curv = flat.curvature;
+  const std::vector<double>& area = flat.area;
+  const double tau = flat.tau;
+  std::vector<std::size_t> label = flat.label;
+  const std::size_t n_initial = flat.count;
+  const std::vector<std::size_t>& initial = flat.label;
   const double t = choose_parameter(get_parameter(np, internal_np::stability_threshold),
                                     internal::median_stability_threshold(curv, area, label));
   const std::size_t n = internal::grow_regions_impl(tm, fim, curv, area, internal::face_centroids(tm, vpm, fim),

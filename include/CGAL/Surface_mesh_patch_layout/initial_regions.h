@@ -171,6 +171,36 @@ std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, cons
   return count;
 }
 
+// What step 2 gives the later steps: the face curvatures and areas it worked on, the
+// thresholds it used, and the initial region of every face (by face index).
+struct Flat_parts
+{
+  std::vector<Principal_frame> curvature;
+  std::vector<double> area;
+  double mean_edge = 0, tau = 0, min_area = 0;
+  std::vector<std::size_t> label;
+  std::size_t count = 0;
+};
+
+// Step 2 with the named parameters of detect_initial_regions(); `where` names the caller.
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap, class NamedParameters>
+Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const NamedParameters& np,
+                      const char* where)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  check_input_mesh(tm, vpm, where);
+  Flat_parts fp;
+  fp.curvature = face_curvatures_of(tm, np);
+  fp.area = face_areas(tm, vpm, fim);
+  fp.mean_edge = mean_edge_length(tm, vpm);
+  fp.tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold),
+                            otsu_flatness_threshold(fp.curvature, fp.area, fp.mean_edge));
+  fp.min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * fp.mean_edge * fp.mean_edge);
+  fp.count = label_flat_components(tm, fim, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label);
+  return fp;
+}
+
 } // namespace internal
 
 /*!
@@ -256,16 +286,10 @@ std::size_t detect_initial_regions(const TriangleMesh& tm, FaceRegionMap initial
   using parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  internal::check_input_mesh(tm, vpm, "detect_initial_regions");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const std::vector<internal::Principal_frame> curv = internal::face_curvatures_of(tm, np);
-  const std::vector<double> area = internal::face_areas(tm, vpm, fim);
-  const double h = internal::mean_edge_length(tm, vpm);
-  const double tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold),
-                                      internal::otsu_flatness_threshold(curv, area, h));
-  const double min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * h * h);
-  std::vector<std::size_t> label;
-  const std::size_t n = internal::label_flat_components(tm, fim, curv, area, tau, min_area, label);
+  const internal::Flat_parts flat = internal::flat_parts(tm, vpm, fim, np, "detect_initial_regions");
+  std::vector<std::size_t> label = flat.label;
+  const std::size_t n = flat.count;
   for(auto f : faces(tm)) put(initial_region, f, label[get(fim, f)]);
   return n;
 }
