@@ -333,10 +333,11 @@ private:
     return squared_norm(d) > 0;
   }
 
-  // Where two flat parts meet at a corner, the blurred curvature rounds the corner off and
-  // the nearest flat vertex lies inside the face, off the corner. The offset node then
-  // moves to the corner itself: the meeting point of the tangency lines of the two edges
-  // of the region at the node, when they meet at a clear angle and near the first guess.
+  // Where two tangency lines of a face meet at a convex corner, the blurred curvature
+  // rounds the corner off and the nearest flat vertex lies inside the face, off the
+  // corner. The offset node then moves to the corner itself: the meeting point of the
+  // tangency lines of the two edges of the region at the node, when they meet at a clear
+  // angle and near the first guess.
   void refine_offset_nodes()
   {
     for(auto& entry : offset_node_of_)
@@ -352,6 +353,9 @@ private:
         else if(edge.right_region == r) bounding.emplace_back(e, 1);
       }
       if(bounding.size() != 2 || bounding[0].first == bounding[1].first) continue;
+      // only at a convex corner: at a reflex one the flat part ends in an arc around the
+      // node blend, which the nearest flat vertex already lies on
+      if(interior_angle(n, r, bounding[0].first, bounding[1].first) > M_PI * 0.9) continue;
       Vec3 o1, d1, o2, d2;
       if(!tangency_line_near(bounding[0].first, bounding[0].second, n, o1, d1) ||
          !tangency_line_near(bounding[1].first, bounding[1].second, n, o2, d2)) continue;
@@ -384,6 +388,28 @@ private:
     const bool at_start = graph_.edges[e].source_node == n;
     const Vec3 t = pl.at(at_start ? away : pl.length() - away).second;
     return at_start ? t : -t;
+  }
+
+  // The angle of region r at node n between its edges e1 and e2, measured inside the
+  // region (0 to 2 pi): about 90 degrees at the corner of a box face, 180 where the edges
+  // run straight on, 270 at the inner corner of an L- or U-shaped face.
+  double interior_angle(std::size_t n, std::size_t r, std::size_t e1, std::size_t e2) const
+  {
+    const Vec3 t1 = tangent_at_node(e1, n), t2 = tangent_at_node(e2, n);
+    const double unsigned_angle = std::acos(std::max(-1., std::min(1., dot(t1, t2))));
+    auto it = offset_node_of_.find(std::make_pair(n, r));
+    if(it == offset_node_of_.end()) return unsigned_angle;
+    const Face_location& o = layout_.offset_nodes[it->second].location;
+    const Vec3 normal = walker_.face_normal(o.first);
+    const Vec3 inside = tangential(point(o) - point(graph_.nodes[n].vertex), normal); // towards the region
+    if(squared_norm(inside) == 0) return unsigned_angle;
+    auto ccw = [&](const Vec3& a, const Vec3& b) { // from a to b around the normal, in [0, 2 pi)
+      const Vec3 pa = normalized(tangential(a, normal)), pb = normalized(tangential(b, normal));
+      const double x = std::atan2(dot(cross(pa, pb), normal), dot(pa, pb));
+      return x < 0 ? x + 2 * M_PI : x;
+    };
+    const double sector = ccw(t1, t2);
+    return ccw(t1, inside) < sector ? sector : 2 * M_PI - sector;
   }
 
   void find_splits()
