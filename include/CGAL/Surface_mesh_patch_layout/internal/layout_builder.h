@@ -501,7 +501,14 @@ private:
     const auto pt = pl.at(t);
     const Face_location l = projection_.project(pt.first);
     const Vec3 n = walker_.face_normal(l.first);
-    Vec3 dir = normalized(cross(n, pt.second));
+    // the tangent over two edge lengths on either side: the tangent of one segment flips
+    // where a smoothed curve on a noisy mesh jitters back by a hair, and the ray with it
+    const double reach = 2 * mean_edge_;
+    const double t0 = pl.closed ? t - reach : std::max(0., t - reach);
+    const double t1 = pl.closed ? t + reach : std::min(pl.length(), t + reach);
+    Vec3 tangent = normalized(pl.at(t1).first - pl.at(t0).first);
+    if(squared_norm(tangent) == 0) tangent = pt.second;
+    Vec3 dir = normalized(cross(n, tangent));
     if(side == 1) dir = -dir;
     return {l, dir};
   }
