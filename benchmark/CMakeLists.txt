@@ -9,3 +9,7 @@ target_link_libraries(curvature_benchmark PRIVATE CGAL::Surface_mesh_patch_layou
 add_executable(pipeline_benchmark pipeline_benchmark.cpp)
 target_link_libraries(pipeline_benchmark PRIVATE CGAL::Surface_mesh_patch_layout benchmark::benchmark)
 target_compile_definitions(pipeline_benchmark PRIVATE SMPL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# Quality against B-rep ground truth on a folder of parts (NAME.off + NAME.gt).
+add_executable(score_parts score_parts.cpp)
+target_link_libraries(score_parts PRIVATE CGAL::Surface_mesh_patch_layout)
