@@ -632,11 +632,7 @@ private:
 
   void add_offset_curve(const Offset_job& job)
   {
-    if(!job.valid)
-    {
-      if(!graph_.edges[job.edge].is_closed() && job.start != none && job.start == job.end) not_offset_side_[job.edge].push_back(job.side);
-      return;
-    }
+    if(!job.valid) return; // e.g. its offset nodes coincide: this side is not offset
     typename Layout::Curve c;
     c.type = Layout_curve_type::OFFSET;
     c.edge = job.edge;
@@ -815,7 +811,6 @@ private:
   std::set<std::pair<std::size_t, std::size_t>> split_;                      // (node, region)
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> split_nodes_;
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_curve_of_; // (edge, side)
-  std::map<std::size_t, std::vector<std::size_t>> not_offset_side_;
   Layout layout_;
 };
 
