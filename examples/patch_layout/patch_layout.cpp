@@ -266,7 +266,7 @@ void write_point(Json_writer& j, const K::Point_3& p)
   j.begin_array().value(p.x()).value(p.y()).value(p.z()).end_array();
 }
 
-void write_feature_graph(Json_writer& j, const Mesh& mesh, const Feature_graph& g)
+void write_feature_graph(Json_writer& j, const Feature_graph& g)
 {
   std::size_t border_edges = 0;
   for(const auto& e : g.edges) border_edges += e.is_border();
@@ -279,7 +279,7 @@ void write_feature_graph(Json_writer& j, const Mesh& mesh, const Feature_graph& 
 }
 
 // One curve of the graph: its type, edge, regions and points (closed curves repeat their first point).
-void write_edge_curve(Json_writer& j, const Mesh& mesh, const Feature_graph& g, std::size_t e, const char* type,
+void write_edge_curve(Json_writer& j, const Feature_graph& g, std::size_t e, const char* type,
                       const std::vector<K::Point_3>& points, const std::vector<double>* energy)
 {
   const Feature_graph::Edge& edge = g.edges[e];
@@ -342,14 +342,14 @@ void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g, cons
     for(vertex_descriptor v : g.edge_vertices(e, mesh)) edge_points.push_back(mesh.point(v));
     if(g.edges[e].is_border())
     {
-      write_edge_curve(j, mesh, g, e, "border", edge_points, nullptr);
+      write_edge_curve(j, g, e, "border", edge_points, nullptr);
       continue;
     }
     std::vector<K::Point_3> smoothed;
     for(const auto& l : curves[e].locations) smoothed.push_back(CGAL::Polygon_mesh_processing::construct_point(l, mesh));
     if(curves[e].closed && !smoothed.empty()) smoothed.push_back(smoothed.front());
-    write_edge_curve(j, mesh, g, e, "feature", smoothed, &curves[e].energy);
-    if(raw) write_edge_curve(j, mesh, g, e, "feature_raw", edge_points, nullptr);
+    write_edge_curve(j, g, e, "feature", smoothed, &curves[e].energy);
+    if(raw) write_edge_curve(j, g, e, "feature_raw", edge_points, nullptr);
   }
   write_layout_curves(j, mesh, layout);
   j.end_array();
@@ -374,7 +374,7 @@ void write_report(const std::string& path, const Tool_options& o, const Mesh& me
   j.field("convolution_support", 0.5);
   j.field("node_split_angle", 120.);
   j.end_object();
-  write_feature_graph(j, mesh, fg.graph);
+  write_feature_graph(j, fg.graph);
   j.key("patch_layout").begin_object();
   j.field("face_patches", (unsigned long)layout.number_of_cells(PL::Cell_type::FACE_PATCH));
   j.field("fillets", (unsigned long)layout.number_of_cells(PL::Cell_type::FILLET));

@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/use.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -370,10 +371,7 @@ edge_based_feature_curve(const TriangleMesh& tm, const Feature_graph<TriangleMes
                          const NamedParameters& np = parameters::default_values())
 {
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type::FT FT;
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  CGAL_USE(np);
   Feature_curve<TriangleMesh, FT> c;
   c.edge = e;
   c.closed = graph.edges[e].is_closed();
