@@ -92,20 +92,17 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
 
   // ---- before any change: input face indices, the labels of the input faces, the
   // sides of the curves, and every curve as a chain of vertex and edge crossings
-  std::map<face_descriptor, std::size_t> input_index;
+  // the index of every input face, in face order; it becomes the source of the faces cut from it
+  auto origin_map = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
   {
     std::size_t i = 0;
-    for(face_descriptor f : faces(tm)) input_index[f] = i++;
+    for(face_descriptor f : faces(tm)) put(origin_map, f, i++);
   }
   std::vector<std::size_t> input_label(num_faces(tm));
   std::vector<Cell_type> input_type(num_faces(tm));
-  {
-    std::map<face_descriptor, std::size_t> idx = input_index;
-    auto index = boost::make_assoc_property_map(idx);
-    label_faces_with_patch_layout(tm, graph, layout, boost::make_iterator_property_map(input_label.begin(), index),
-                                  boost::make_iterator_property_map(input_type.begin(), index),
-                                  CGAL::parameters::face_index_map(index));
-  }
+  label_faces_with_patch_layout(tm, graph, layout, boost::make_iterator_property_map(input_label.begin(), origin_map),
+                                boost::make_iterator_property_map(input_type.begin(), origin_map),
+                                CGAL::parameters::face_index_map(origin_map));
   const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, CGAL::parameters::default_values());
 
   // a crossing: a vertex, or a point on an edge (halfedge h, at parameter t from source(h))
@@ -259,8 +256,6 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   };
 
   // ---- the source of every face, kept through the splits
-  auto origin_map = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
-  for(const auto& fi : input_index) put(origin_map, fi.first, fi.second);
   struct Origin
   {
     decltype(origin_map) map;
@@ -269,7 +264,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   } origin{origin_map};
 
   // ---- connect consecutive crossings: along an edge, or by splitting their face
-  std::map<halfedge_descriptor, std::size_t> curve_halfedge; // halfedge along a curve -> curve
+  std::vector<std::pair<halfedge_descriptor, std::size_t>> curve_halfedge; // halfedges along the curves, with their curve
   for(std::size_t ci = 0; ci < chains.size(); ++ci)
   {
     std::vector<vertex_descriptor> vs;
@@ -301,7 +296,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
           // existing edges between them, so that the cells still close
           const std::vector<halfedge_descriptor> path = edge_path(a, b);
           if(path.empty()) { ++failures; continue; }
-          for(halfedge_descriptor h : path) curve_halfedge[h] = ci;
+          for(halfedge_descriptor h : path) curve_halfedge.emplace_back(h, ci);
           continue;
         }
         const face_descriptor f = face(ha, tm);
@@ -312,7 +307,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
         found = nh;
         if(source(found, tm) != a) found = opposite(found, tm);
       }
-      curve_halfedge[found] = ci;
+      curve_halfedge.emplace_back(found, ci);
     }
   }
 
@@ -337,8 +332,9 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     put(label_map, f, cell);
     queue.push_back(f);
   };
-  std::set<edge_descriptor> constrained;
-  for(const auto& hc : curve_halfedge) constrained.insert(edge(hc.first, tm));
+  auto constrained = get(CGAL::dynamic_edge_property_t<bool>(), tm);
+  for(edge_descriptor e : edges(tm)) put(constrained, e, false);
+  for(const auto& hc : curve_halfedge) put(constrained, edge(hc.first, tm), true);
   for(const auto& hc : curve_halfedge)
   {
     seed(face(hc.first, tm), sides[hc.second].first);
@@ -349,7 +345,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     const face_descriptor f = queue.front();
     queue.pop_front();
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
-      if(!constrained.count(edge(h, tm))) seed(face(opposite(h, tm), tm), get(label_map, f));
+      if(!get(constrained, edge(h, tm))) seed(face(opposite(h, tm), tm), get(label_map, f));
   }
   for(face_descriptor f : faces(tm))
     if(get(label_map, f) == none) put(label_map, f, input_label[origin[f]]);
