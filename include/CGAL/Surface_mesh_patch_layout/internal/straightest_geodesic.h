@@ -9,6 +9,7 @@
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_STRAIGHTEST_GEODESIC_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_STRAIGHTEST_GEODESIC_H
 
+#include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
@@ -48,29 +49,13 @@ public:
     bool hit_border = false;        // stopped on the mesh border
   };
 
-  Straightest_geodesic(const TriangleMesh& tm, VertexPointMap vpm) : tm_(tm), vpm_(vpm) {}
+  Straightest_geodesic(const TriangleMesh& tm, VertexPointMap vpm) : tm_(tm), geometry_(tm, vpm) {}
 
-  Vec3 point(vertex_descriptor v) const { return Vec3::from(get(vpm_, v)); }
-
-  // The corners of f in the order of the barycentric coordinates of a Face_location.
-  std::array<vertex_descriptor, 3> corners(face_descriptor f) const
-  {
-    const halfedge_descriptor h = halfedge(f, tm_);
-    return {source(h, tm_), target(h, tm_), target(next(h, tm_), tm_)};
-  }
-
-  Vec3 face_normal(face_descriptor f) const
-  {
-    const auto c = corners(f);
-    return normalized(cross(point(c[1]) - point(c[0]), point(c[2]) - point(c[0])));
-  }
-
-  Vec3 point(const Face_location& l) const
-  {
-    const auto c = corners(l.first);
-    return point(c[0]) * CGAL::to_double(l.second[0]) + point(c[1]) * CGAL::to_double(l.second[1]) +
-           point(c[2]) * CGAL::to_double(l.second[2]);
-  }
+  Vec3 point(vertex_descriptor v) const { return geometry_.point(v); }
+  Vec3 point(const Face_location& l) const { return geometry_.point(l); }
+  // the corners of f in the order of the barycentric coordinates of a Face_location
+  std::array<vertex_descriptor, 3> corners(face_descriptor f) const { return geometry_.corners(f); }
+  Vec3 face_normal(face_descriptor f) const { return geometry_.normal(f); }
 
   // Walks from `start` along the direction `dir` (projected into the tangent plane of
   // the start face) for at most `max_length`. `keep_going(face)` is asked on entering
@@ -300,7 +285,7 @@ private:
   }
 
   const TriangleMesh& tm_;
-  VertexPointMap vpm_;
+  Face_geometry<TriangleMesh, VertexPointMap> geometry_;
 };
 
 } // namespace internal
