@@ -1,3 +1,7 @@
 # The command-line tool that runs the whole job on a mesh file.
 add_executable(patch_layout patch_layout/patch_layout.cpp)
 target_link_libraries(patch_layout PRIVATE CGAL::Surface_mesh_patch_layout)
+
+# The pipeline on a Polyhedron_3: the functions are generic.
+add_executable(patch_layout_on_polyhedron patch_layout_on_polyhedron.cpp)
+target_link_libraries(patch_layout_on_polyhedron PRIVATE CGAL::Surface_mesh_patch_layout)
