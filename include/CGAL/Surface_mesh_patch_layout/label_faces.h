@@ -237,20 +237,12 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
   {
     const auto& c = layout.curves[ci];
     const std::size_t left = sides[ci].first, right = sides[ci].second;
-    const std::size_t n = c.locations.size();
-    const std::size_t segments = c.closed ? n : (n == 0 ? 0 : n - 1);
-    for(std::size_t k = 0; k < segments; ++k)
+    std::size_t failures = 0; // a curve piece the plane cut did not reach: labelled from its ends' faces
+    const std::vector<Face_location> path = curve_with_crossings(c.locations, c.closed, geometry, cutter, failures);
+    for(std::size_t j = 0; j + 1 < path.size(); ++j)
     {
-      const Face_location& a = c.locations[k];
-      const Face_location& b = c.locations[(k + 1) % n];
-      std::vector<Face_location> path;
-      if(in_face(b, a.first) || in_face(a, b.first)) path = {a, b};
-      else path = cutter.cut(a, b, normal(a.first) + normal(b.first));
-      for(std::size_t j = 0; j + 1 < path.size(); ++j)
-      {
-        const face_descriptor f = in_face(path[j + 1], path[j].first) ? path[j].first : path[j + 1].first;
-        pieces[get(fim, f)].push_back(Curve_piece{point(path[j]), point(path[j + 1]), left, right});
-      }
+      const face_descriptor f = in_face(path[j + 1], path[j].first) ? path[j].first : path[j + 1].first;
+      pieces[get(fim, f)].push_back(Curve_piece{point(path[j]), point(path[j + 1]), left, right});
     }
   }
 

@@ -134,7 +134,8 @@ Patch_layout<TriangleMesh, FT> compute_patch_layout(const TriangleMesh& tm, cons
 \ingroup PkgSurfaceMeshPatchLayoutRef
 
 Convenience: smooths the feature curves of `graph` with `smooth_feature_curves()` and
-computes the patch layout from them. Takes the named parameters of both.
+computes the patch layout from them. Takes the named parameters of both; without a
+`face_curvature_map`, the face curvatures are computed once for the two.
 */
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters
 #ifndef DOXYGEN_RUNNING
@@ -145,7 +146,19 @@ Patch_layout<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>
 compute_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
                      const NamedParameters& np = parameters::default_values())
 {
-  return compute_patch_layout(tm, graph, smooth_feature_curves(tm, graph, np), np);
+  using parameters::is_default_parameter;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  if constexpr(!is_default_parameter<NamedParameters, internal_np::face_curvature_map_t>::value)
+    return compute_patch_layout(tm, graph, smooth_feature_curves(tm, graph, np), np);
+  else
+  {
+    const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+    std::vector<Principal_curvatures<GT>> curvature(num_faces(tm));
+    const auto fcm = boost::make_iterator_property_map(curvature.begin(), fim);
+    estimate_face_principal_curvatures(tm, fcm, np);
+    const auto np_with_curvatures = np.face_curvature_map(fcm);
+    return compute_patch_layout(tm, graph, smooth_feature_curves(tm, graph, np_with_curvatures), np_with_curvatures);
+  }
 }
 
 } // namespace Surface_mesh_patch_layout

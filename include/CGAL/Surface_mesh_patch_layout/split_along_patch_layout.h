@@ -114,8 +114,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   };
   const Face_geometry<TriangleMesh, decltype(vpm)> geometry(tm, vpm);
   auto corners = [&](face_descriptor f) { return geometry.corners(f); };
-  auto normal = [&](face_descriptor f) { return geometry.normal(f); };
-  auto in_face = [&](const Face_location& l, face_descriptor f) { return geometry.contains(f, l); };
+
   // the crossing of a location; `end` allows a point inside the face (moved to its nearest corner)
   auto crossing_of = [&](const Face_location& l, bool end, bool& inside) {
     const auto c = corners(l.first);
@@ -149,20 +148,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   for(std::size_t ci = 0; ci < layout.curves.size(); ++ci)
   {
     const auto& c = layout.curves[ci];
-    const std::size_t n = c.locations.size();
-    if(n < 2) continue;
-    std::vector<Face_location> dense;
-    const std::size_t segments = c.closed ? n : n - 1;
-    for(std::size_t k = 0; k < segments; ++k)
-    {
-      const Face_location& a = c.locations[k];
-      const Face_location& b = c.locations[(k + 1) % n];
-      std::vector<Face_location> piece;
-      if(in_face(b, a.first) || in_face(a, b.first)) piece = {a, b};
-      else piece = cutter.cut(a, b, normal(a.first) + normal(b.first));
-      if(piece.empty()) { piece = {a, b}; ++failures; }
-      dense.insert(dense.end(), piece.begin() + (dense.empty() ? 0 : 1), piece.end());
-    }
+    const std::vector<Face_location> dense = curve_with_crossings(c.locations, c.closed, geometry, cutter, failures);
     for(std::size_t k = 0; k < dense.size(); ++k)
     {
       const bool end = !c.closed && (k == 0 || k + 1 == dense.size());

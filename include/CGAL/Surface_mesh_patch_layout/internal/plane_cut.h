@@ -130,6 +130,34 @@ private:
   Face_geometry<TriangleMesh, VertexPointMap> geometry_;
 };
 
+// The vertices of a layout curve with its edge crossings in between: consecutive
+// locations of the result lie in one face. Two curve vertices in no common face are
+// joined by the plane cut between them (the curve is smooth at the scale of a face); where
+// that cut does not reach, they stay joined directly and `failures` counts it.
+template <class TriangleMesh, class VertexPointMap, class FT>
+std::vector<CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT>>
+curve_with_crossings(const std::vector<CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT>>& locations,
+                     bool closed, const Face_geometry<TriangleMesh, VertexPointMap>& geometry,
+                     const Plane_cut<TriangleMesh, VertexPointMap, FT>& cutter, std::size_t& failures)
+{
+  typedef CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT> Face_location;
+  std::vector<Face_location> dense;
+  const std::size_t n = locations.size();
+  if(n < 2) return dense;
+  const std::size_t segments = closed ? n : n - 1;
+  for(std::size_t k = 0; k < segments; ++k)
+  {
+    const Face_location& a = locations[k];
+    const Face_location& b = locations[(k + 1) % n];
+    std::vector<Face_location> piece;
+    if(geometry.contains(a.first, b) || geometry.contains(b.first, a)) piece = {a, b};
+    else piece = cutter.cut(a, b, geometry.normal(a.first) + geometry.normal(b.first));
+    if(piece.empty()) { piece = {a, b}; ++failures; }
+    dense.insert(dense.end(), piece.begin() + (dense.empty() ? 0 : 1), piece.end());
+  }
+  return dense;
+}
+
 } // namespace internal
 } // namespace Surface_mesh_patch_layout
 } // namespace CGAL
