@@ -23,6 +23,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -119,6 +120,20 @@ bool score(const std::string& off, const std::string& gt, Row& row)
       auto it = both.find({sa.first, ca.first});
       if(it != both.end() && it->second / (sa.second + ca.second - it->second) > 0.8 && used.insert(ca.first).second)
       { ++row.matched; break; }
+    }
+  if(std::getenv("SCORE_VERBOSE"))
+    for(const auto& sa : surface_area)
+    {
+      double best = 0; std::size_t bc = 0;
+      for(const auto& ca : cell_area)
+      {
+        auto it = both.find({sa.first, ca.first});
+        if(it == both.end()) continue;
+        const double iou = it->second / (sa.second + ca.second - it->second);
+        if(iou > best) { best = iou; bc = ca.first; }
+      }
+      int c = -1; for(std::size_t i = 0; i < surface.size(); ++i) if(surface[i] == sa.first) { c = cls[i]; break; }
+      if(best <= 0.8) std::fprintf(stderr, "  surface %d class %d best IoU %.2f (cell %zu type %d)\n", sa.first, c, best, bc, int(layout.cells[bc].type));
     }
 
   // boundary distances: cell boundaries of the cut mesh to the B-rep boundaries

@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/corner_arc.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/straightest_geodesic.h>
@@ -25,6 +26,7 @@
 #include <numeric>
 #include <queue>
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -108,6 +110,7 @@ public:
   {
     blend_curvature();
     make_offset_nodes();
+    make_corner_arcs();
     find_splits();
     refine_offset_nodes();
     layout_.curves.clear();
@@ -299,10 +302,11 @@ private:
   }
 
   // The tangency line of the side `side` of edge e near node n, as a line fitted to the
-  // points where rays from the feature curve enter the flat part, between 1.5 and 5
-  // fillet radii from the node (along the fillet, past the blur of the corner). False if
-  // there are too few.
-  bool tangency_line_near(std::size_t e, std::size_t side, std::size_t n, Vec3& origin, Vec3& direction) const
+  // points where rays from the feature curve enter the flat part, between `from` and `to`
+  // fillet radii from the node (by default 1.5 and 5: along the fillet, past the blur of
+  // the corner). False if there are too few.
+  bool tangency_line_near(std::size_t e, std::size_t side, std::size_t n, Vec3& origin, Vec3& direction,
+                          double from_radii = 1.5, double to_radii = 5) const
   {
     const auto& edge = graph_.edges[e];
     const std::size_t r = side == 0 ? edge.left_region : edge.right_region;
@@ -310,7 +314,8 @@ private:
     const double L = pl.length();
     if(pl.p.size() < 2 || !(kappa_[e] > 0) || !(L > 0)) return false;
     const double rad = 1 / kappa_[e];
-    const double from = std::min(1.5 * rad, 0.3 * L), to = std::min(5 * rad, 0.5 * L);
+    const double from = std::min(from_radii * rad, 0.3 * L), to = std::min(to_radii * rad, 0.5 * L);
+    if(!(to > from)) return false;
     const bool at_start = edge.source_node == n;
     std::vector<Vec3> hits;
     const std::size_t samples = std::max<std::size_t>(4, std::size_t((to - from) / mean_edge_) + 1);
@@ -375,6 +380,176 @@ private:
     }
   }
 
+  // ---- reflex corners ----------------------------------------------------------------
+  // The edges of region r at node n, each with the side of it that r is on: open edges
+  // that are not on the border.
+  std::vector<std::pair<std::size_t, std::size_t>> bounding_edges(std::size_t n, std::size_t r) const
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    for(std::size_t e : graph_.nodes[n].edges)
+    {
+      const auto& edge = graph_.edges[e];
+      if(edge.is_border() || edge.is_closed()) continue;
+      if(edge.left_region == r) out.emplace_back(e, 0);
+      else if(edge.right_region == r) out.emplace_back(e, 1);
+    }
+    return out;
+  }
+
+  // Where the rays from edge e (on `side`) enter the flat part, from node n up to
+  // `until` along the curve.
+  std::vector<Vec3> flat_hits_near(std::size_t e, std::size_t side, std::size_t n, double until) const
+  {
+    const auto& edge = graph_.edges[e];
+    const std::size_t r = side == 0 ? edge.left_region : edge.right_region;
+    const Polyline pl = polyline_of(e);
+    const double L = pl.length();
+    std::vector<Vec3> hits;
+    if(pl.p.size() < 2 || !(kappa_[e] > 0) || !(L > 0)) return hits;
+    until = std::min(until, L);
+    const bool at_start = edge.source_node == n;
+    const std::size_t samples = std::size_t(until / mean_edge_) + 1;
+    for(std::size_t k = 0; k <= samples; ++k)
+    {
+      const double s = until * double(k) / double(samples);
+      const auto start = ray_start(pl, at_start ? s : L - s, side);
+      const double d = shoot(start.first, start.second, r, 6 / kappa_[e]);
+      if(std::isfinite(d)) hits.push_back(point(shoot_to(start.first, start.second, d)));
+    }
+    return hits;
+  }
+
+  static double distance_to_line(const Vec3& q, const Vec3& origin, const Vec3& direction)
+  {
+    const Vec3 v = q - origin;
+    return norm(v - direction * dot(v, direction));
+  }
+
+  // At a reflex corner of a region (interior angle well above 180 degrees: the inner
+  // corner of an L-shaped face), the flat part ends in an arc around the node blend. The
+  // offset node is replaced by the two ends of that arc, one for each edge, and the arc
+  // itself becomes the node curve between them, so that the node patch is the whole blend.
+  // The arc: the circle tangent to the two tangency lines that fits the points where rays
+  // near the node enter the flat part. Left as it is when that fit fails.
+  void make_corner_arcs()
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> keys;
+    for(const auto& entry : offset_node_of_) keys.push_back(entry.first);
+    for(const auto& key : keys)
+    {
+      const std::size_t n = key.first, r = key.second;
+      const auto bounding = bounding_edges(n, r);
+      if(bounding.size() != 2 || bounding[0].first == bounding[1].first) continue;
+      const std::size_t e1 = bounding[0].first, s1 = bounding[0].second, e2 = bounding[1].first, s2 = bounding[1].second;
+      if(interior_angle(n, r, e1, e2) < reflex_angle) continue;
+      std::vector<Face_location> arc_locations;
+      Vec3 start, end;
+      if(!fit_corner_arc_at(n, r, e1, s1, e2, s2, start, end, arc_locations)) continue;
+      auto make_node = [&](std::size_t e, const Vec3& p) {
+        typename Layout::Offset_node o;
+        o.node = n;
+        o.region = r;
+        o.edge = e;
+        o.location = projection_.project(p);
+        layout_.offset_nodes.push_back(o);
+        corner_node_of_[std::make_tuple(n, r, e)] = layout_.offset_nodes.size() - 1;
+        return layout_.offset_nodes.size() - 1;
+      };
+      Corner_curve curve;
+      curve.node = n;
+      curve.start = make_node(e1, start);
+      curve.end = make_node(e2, end);
+      curve.locations = arc_locations;
+      curve.locations.front() = layout_.offset_nodes[curve.start].location;
+      curve.locations.back() = layout_.offset_nodes[curve.end].location;
+      corner_curves_.push_back(curve);
+      corners_.insert(key);
+    }
+    // offset nodes that no (node, region) uses any more are dropped
+    std::vector<char> used(layout_.offset_nodes.size(), 0);
+    for(const auto& entry : offset_node_of_) if(!corners_.count(entry.first)) used[entry.second] = 1;
+    for(const auto& entry : corner_node_of_) used[entry.second] = 1;
+    std::vector<std::size_t> new_index(used.size(), none);
+    std::vector<typename Layout::Offset_node> kept;
+    for(std::size_t i = 0; i < used.size(); ++i)
+      if(used[i]) { new_index[i] = kept.size(); kept.push_back(layout_.offset_nodes[i]); }
+    layout_.offset_nodes.swap(kept);
+    for(auto it = offset_node_of_.begin(); it != offset_node_of_.end();)
+    {
+      if(corners_.count(it->first)) it = offset_node_of_.erase(it);
+      else { it->second = new_index[it->second]; ++it; }
+    }
+    for(auto& entry : corner_node_of_) entry.second = new_index[entry.second];
+    for(auto& c : corner_curves_) { c.start = new_index[c.start]; c.end = new_index[c.end]; }
+  }
+
+  bool fit_corner_arc_at(std::size_t n, std::size_t r, std::size_t e1, std::size_t s1, std::size_t e2, std::size_t s2,
+                         Vec3& start, Vec3& end, std::vector<Face_location>& locations) const
+  {
+    const double rad1 = 1 / kappa_[e1], rad2 = 1 / kappa_[e2];
+    double from1 = 1.5, from2 = 1.5; // where the tangency lines are fitted, in fillet radii from the node
+    for(int attempt = 0; attempt < 2; ++attempt)
+    {
+      Vec3 o1, d1, o2, d2;
+      if(!tangency_line_near(e1, s1, n, o1, d1, from1, from1 + 3.5) ||
+         !tangency_line_near(e2, s2, n, o2, d2, from2, from2 + 3.5)) return false;
+      // directed away from the node, along the fillets
+      if(dot(d1, tangent_at_node(e1, n)) < 0) d1 = -d1;
+      if(dot(d2, tangent_at_node(e2, n)) < 0) d2 = -d2;
+      const double c = dot(d1, d2);
+      if(std::abs(c) > std::cos(10 * M_PI / 180)) return false;
+      const Vec3 w = o1 - o2;
+      const double den = 1 - c * c, p = dot(d1, w), q = dot(d2, w);
+      const double t1 = (c * q - p) / den, t2 = (q - c * p) / den;
+      const Vec3 corner = (o1 + d1 * t1 + o2 + d2 * t2) * 0.5;
+      if(distance(o1 + d1 * t1, o2 + d2 * t2) > 2 * mean_edge_) return false; // the lines do not meet
+      // the outline near the node: hits off the straight lines
+      std::vector<Vec3> samples;
+      const double tol = 0.25 * mean_edge_;
+      for(const Vec3& h : flat_hits_near(e1, s1, n, from1 * rad1))
+        if(distance_to_line(h, o1, d1) > tol) samples.push_back(h);
+      for(const Vec3& h : flat_hits_near(e2, s2, n, from2 * rad2))
+        if(distance_to_line(h, o2, d2) > tol) samples.push_back(h);
+      const double max_radius = 10 * std::max(rad1, rad2);
+      const Corner_arc arc = fit_corner_arc(corner, d1, d2, samples, max_radius);
+      if(!arc.valid || arc.rms > std::max(mean_edge_, 0.1 * arc.radius)) return false;
+      // the arc must end before the part of the lines they were fitted to; else fit
+      // them further out once more
+      const Polyline pl1 = polyline_of(e1), pl2 = polyline_of(e2);
+      auto from_node = [&](const Polyline& pl, std::size_t e, const Vec3& x) {
+        const double t = pl.closest(x);
+        return graph_.edges[e].source_node == n ? t : pl.length() - t;
+      };
+      const double a1 = from_node(pl1, e1, arc.start) / rad1, a2 = from_node(pl2, e2, arc.end) / rad2;
+      if(a1 > from1 || a2 > from2)
+      {
+        from1 = std::max(from1, a1 + 1);
+        from2 = std::max(from2, a2 + 1);
+        continue;
+      }
+      locations.clear();
+      for(const Vec3& x : arc.points(mean_edge_))
+      {
+        const Face_location l = projection_.project(x);
+        if(region_of(l.first) != r) return false;
+        locations.push_back(l);
+      }
+      start = arc.start;
+      end = arc.end;
+      return true;
+    }
+    return false;
+  }
+
+  // the offset node where the offset curve of edge e in region r ends at node n
+  std::size_t offset_node_at(std::size_t n, std::size_t r, std::size_t e) const
+  {
+    auto c = corner_node_of_.find(std::make_tuple(n, r, e));
+    if(c != corner_node_of_.end()) return c->second;
+    auto it = offset_node_of_.find(std::make_pair(n, r));
+    return it == offset_node_of_.end() ? none : it->second;
+  }
+
   // ---- splits (§4.3, figure 7 right) -------------------------------------------------
   // The direction in which edge e leaves node n: its feature curve's tangent where it
   // runs in its fillet, two fillet radii from the node (or at its middle if shorter).
@@ -424,7 +599,7 @@ private:
           const auto& edge = graph_.edges[e];
           if(!edge.is_border() && (edge.left_region == r || edge.right_region == r)) bounding.push_back(e);
         }
-        if(bounding.size() != 2 || bounding[0] == bounding[1]) continue;
+        if(bounding.size() != 2 || bounding[0] == bounding[1] || corners_.count(std::make_pair(n, r))) continue;
         const double c = dot(tangent_at_node(bounding[0], n), tangent_at_node(bounding[1], n));
         if(std::acos(std::max(-1., std::min(1., c))) > split_angle_) split_.insert(std::make_pair(n, r));
       }
@@ -520,7 +695,13 @@ private:
   // leaves the region first or never gets there.
   double shoot(const Face_location& start, const Vec3& dir, std::size_t r, double max_length) const
   {
-    auto in_region = [&](face_descriptor f) { return region_of(f) == r || region_of(f) == none; };
+    // the smoothed curve may run a little on the other side of the region boundary, so the
+    // ray may cross other faces until it reaches r, but not after
+    bool reached = region_of(start.first) == r;
+    auto in_region = [&](face_descriptor f) {
+      reached = reached || region_of(f) == r;
+      return !reached || region_of(f) == r || region_of(f) == none;
+    };
     const auto path = walker_.walk(start, dir, max_length, in_region);
     const auto& pts = path.points;
     double highest = pts.empty() ? 0. : k_at(pts[0].location);
@@ -563,9 +744,8 @@ private:
     Face_location node_a, node_b;
     if(!job.closed)
     {
-      auto find = [&](std::size_t n) { auto it = offset_node_of_.find(std::make_pair(n, r)); return it == offset_node_of_.end() ? none : it->second; };
-      job.start = find(edge.source_node);
-      job.end = find(edge.target_node);
+      job.start = offset_node_at(edge.source_node, r, e);
+      job.end = offset_node_at(edge.target_node, r, e);
       job.start_split = is_split(edge.source_node, r);
       job.end_split = is_split(edge.target_node, r);
       if((!job.start_split && job.start == none) || (!job.end_split && job.end == none)) return job;
@@ -712,10 +892,7 @@ private:
       auto right = offset_curve_of_.find(std::make_pair(e, std::size_t(1)));
       auto end_of = [&](decltype(left) it, std::size_t r, bool at_start) -> std::size_t {
         if(it == offset_curve_of_.end()) // not offset on this side: the shared offset node
-        {
-          auto o = offset_node_of_.find(std::make_pair(at_start ? edge.source_node : edge.target_node, r));
-          return o == offset_node_of_.end() ? none : o->second;
-        }
+          return offset_node_at(at_start ? edge.source_node : edge.target_node, r, e);
         const auto& c = layout_.curves[it->second];
         return at_start ? c.start : c.end;
       };
@@ -727,6 +904,17 @@ private:
     // at a split offset node, its two halves joined
     for(const auto& s : split_nodes_)
       if(s.second.size() == 2) add_node_curve(s.first.first, none, s.second[0], s.second[1]);
+    // at a reflex corner, the arc between its ends
+    for(const Corner_curve& corner : corner_curves_)
+    {
+      typename Layout::Curve c;
+      c.type = Layout_curve_type::NODE;
+      c.node = corner.node;
+      c.start = corner.start;
+      c.end = corner.end;
+      c.locations = corner.locations;
+      layout_.curves.push_back(c);
+    }
   }
 
   // ---- cells -------------------------------------------------------------------------
@@ -809,6 +997,11 @@ private:
   double mean_edge_ = 0;
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_node_of_; // (node, region)
   std::set<std::pair<std::size_t, std::size_t>> split_;                      // (node, region)
+  struct Corner_curve { std::size_t node = none, start = none, end = none; std::vector<Face_location> locations; };
+  std::map<std::tuple<std::size_t, std::size_t, std::size_t>, std::size_t> corner_node_of_; // (node, region, edge)
+  std::set<std::pair<std::size_t, std::size_t>> corners_;                    // (node, region) with an arc
+  std::vector<Corner_curve> corner_curves_;
+  static constexpr double reflex_angle = 200 * M_PI / 180;
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> split_nodes_;
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_curve_of_; // (edge, side)
   Layout layout_;
