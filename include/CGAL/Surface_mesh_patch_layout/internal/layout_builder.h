@@ -441,10 +441,18 @@ private:
       const auto bounding = bounding_edges(n, r);
       if(bounding.size() != 2 || bounding[0].first == bounding[1].first) continue;
       const std::size_t e1 = bounding[0].first, s1 = bounding[0].second, e2 = bounding[1].first, s2 = bounding[1].second;
-      if(interior_angle(n, r, e1, e2) < reflex_angle) continue;
+      const double angle = interior_angle(n, r, e1, e2);
+      const bool reflex = angle > reflex_angle;
+      if(!reflex && angle > convex_angle) continue; // nearly straight: a split or nothing
       std::vector<Face_location> arc_locations;
       Vec3 start, end;
-      if(!fit_corner_arc_at(n, r, e1, s1, e2, s2, start, end, arc_locations)) continue;
+      double radius = 0;
+      if(!fit_corner_arc_at(n, r, e1, s1, e2, s2, start, end, radius, arc_locations)) continue;
+      // at a convex corner, a small arc is the blur of a sharp corner (a sphere blend
+      // touches the face in one point); a large one is the trace of a blend that rolls
+      // a small fillet around a large one
+
+      if(!reflex && radius < std::max(3 * mean_edge_, 1 / std::max(kappa_[e1], kappa_[e2]))) continue;
       auto make_node = [&](std::size_t e, const Vec3& p) {
         typename Layout::Offset_node o;
         o.node = n;
@@ -484,7 +492,7 @@ private:
   }
 
   bool fit_corner_arc_at(std::size_t n, std::size_t r, std::size_t e1, std::size_t s1, std::size_t e2, std::size_t s2,
-                         Vec3& start, Vec3& end, std::vector<Face_location>& locations) const
+                         Vec3& start, Vec3& end, double& radius, std::vector<Face_location>& locations) const
   {
     const double rad1 = 1 / kappa_[e1], rad2 = 1 / kappa_[e2];
     double from1 = 1.5, from2 = 1.5; // where the tangency lines are fitted, in fillet radii from the node
@@ -506,13 +514,14 @@ private:
       // the outline near the node: hits off the straight lines
       std::vector<Vec3> samples;
       const double tol = 0.25 * mean_edge_;
-      for(const Vec3& h : flat_hits_near(e1, s1, n, from1 * rad1))
-        if(distance_to_line(h, o1, d1) > tol) samples.push_back(h);
-      for(const Vec3& h : flat_hits_near(e2, s2, n, from2 * rad2))
-        if(distance_to_line(h, o2, d2) > tol) samples.push_back(h);
+      auto off_lines = [&](const Vec3& h) { return distance_to_line(h, o1, d1) > tol && distance_to_line(h, o2, d2) > tol; };
+      for(const Vec3& h : flat_hits_near(e1, s1, n, from1 * rad1)) if(off_lines(h)) samples.push_back(h);
+      for(const Vec3& h : flat_hits_near(e2, s2, n, from2 * rad2)) if(off_lines(h)) samples.push_back(h);
       const double max_radius = 10 * std::max(rad1, rad2);
       const Corner_arc arc = fit_corner_arc(corner, d1, d2, samples, max_radius);
-      if(!arc.valid || arc.rms > std::max(mean_edge_, 0.1 * arc.radius)) return false;
+      // a true arc: enough samples, all close to the circle (the outline of a blurred sharp
+      // corner or of noise fits a circle far worse)
+      if(!arc.valid || samples.size() < 5 || arc.rms > 0.05 * arc.radius) return false;
       // the arc must end before the part of the lines they were fitted to; else fit
       // them further out once more
       const Polyline pl1 = polyline_of(e1), pl2 = polyline_of(e2);
@@ -536,6 +545,7 @@ private:
       }
       start = arc.start;
       end = arc.end;
+      radius = arc.radius;
       return true;
     }
     return false;
@@ -1001,7 +1011,7 @@ private:
   std::map<std::tuple<std::size_t, std::size_t, std::size_t>, std::size_t> corner_node_of_; // (node, region, edge)
   std::set<std::pair<std::size_t, std::size_t>> corners_;                    // (node, region) with an arc
   std::vector<Corner_curve> corner_curves_;
-  static constexpr double reflex_angle = 200 * M_PI / 180;
+  static constexpr double reflex_angle = 200 * M_PI / 180, convex_angle = 150 * M_PI / 180;
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> split_nodes_;
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_curve_of_; // (edge, side)
   Layout layout_;
