@@ -155,16 +155,29 @@ TEST(SplitAlongPatchLayout, CoversTheInputExactlyAndKnowsTheSourceFaces)
   EXPECT_TRUE(cells_connected(r.mesh, r.patch));
 }
 
-TEST(SplitAlongPatchLayout, CellsMatchTheBrepOnTheBox)
+// Parts whose every B-rep surface must be matched: boxes with sphere corners, L-bracket
+// and slot with torus blends at reflex corners, an open tray (cut-open blends excluded).
+// small_tapered (variable radius) and small_gable (a ridge fillet 1.3 edges wide) are
+// scored by benchmark/score_parts but not held to this bar.
+#ifndef SMPL_CELL_PARTS
+#define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray"
+#endif
+
+class CellsOnPart : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CellsOnPart, MatchTheBrepSurfacesOneToOne)
 {
-  const cad::Part p = cad::load("small_box");
+  const cad::Part p = cad::load(GetParam());
   const Cut_result r = cut(p.mesh);
   const Scores s = score(p, r.mesh, r.source, r.patch, r.type);
   RecordProperty("type_share", std::to_string(s.type_share));
   EXPECT_GE(s.type_share, 0.97);
   EXPECT_EQ(s.matched, s.surfaces);
   EXPECT_TRUE(cells_connected(r.mesh, r.patch));
+  EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
 }
+
+INSTANTIATE_TEST_SUITE_P(Parts, CellsOnPart, ::testing::Values(SMPL_CELL_PARTS));
 
 TEST(SplitAlongPatchLayout, NoisyBoxTypeShare)
 {
