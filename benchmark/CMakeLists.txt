@@ -12,4 +12,5 @@ target_compile_definitions(pipeline_benchmark PRIVATE SMPL_DATA_DIR="${PROJECT_S
 
 # Quality against B-rep ground truth on a folder of parts (NAME.off + NAME.gt).
 add_executable(score_parts score_parts.cpp)
+target_include_directories(score_parts PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_link_libraries(score_parts PRIVATE CGAL::Surface_mesh_patch_layout)

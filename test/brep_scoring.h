@@ -1,0 +1,121 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A partition of a CAD part's mesh into patches scored against the B-rep ground truth:
+// share of the area whose patch type is the B-rep class, B-rep surfaces matched one to
+// one by a patch with IoU > 0.8, and distance from the patch boundaries to the B-rep
+// boundaries. Used by the tests and by benchmark/score_parts, for our layout and for
+// the peers (which give patches without types).
+
+#ifndef SMPL_TEST_BREP_SCORING_H
+#define SMPL_TEST_BREP_SCORING_H
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace scoring {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef Mesh::Face_index face_descriptor;
+
+constexpr int cut_open_class = 4; // blends cut open by the mesh border: no defined answer
+constexpr int no_type = -1;
+
+struct Partition_score
+{
+  double type_share = std::numeric_limits<double>::quiet_NaN(); // NaN without types
+  std::size_t surfaces = 0;      // B-rep surfaces with a defined answer
+  std::size_t matched = 0;       // matched one to one by a patch with IoU > 0.8
+  double mean_distance = 0, p95_distance = 0; // of patch boundaries to B-rep boundaries, in mean edge lengths
+};
+
+// Segments between faces of different labels (no border edges).
+template <class Label>
+std::vector<K::Segment_3> label_boundaries(const Mesh& m, const Label& label)
+{
+  std::vector<K::Segment_3> out;
+  for(auto e : m.edges())
+  {
+    const auto h = m.halfedge(e);
+    const face_descriptor a = m.face(h), b = m.face(m.opposite(h));
+    if(a == Mesh::null_face() || b == Mesh::null_face() || label(a) == label(b)) continue;
+    out.emplace_back(m.point(m.source(h)), m.point(m.target(h)));
+  }
+  return out;
+}
+
+inline double mean_edge_length(const Mesh& m)
+{
+  double h = 0;
+  for(auto e : m.edges()) h += std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e))))));
+  return h / double(std::max<std::size_t>(1, m.number_of_edges()));
+}
+
+// `m` is the input mesh or a refinement of it: face f of `m` lies in input face
+// source[f]; surface[i] and cls[i] are the ground truth of input face i; patch[f] the
+// patch of face f and, if given, type[f] its type (0 face patch, 1 fillet, 2 node patch).
+// All per-face vectors of `m` are indexed by face index.
+inline Partition_score score_partition(const Mesh& input, const Mesh& m, const std::vector<std::size_t>& source,
+                                       const std::vector<int>& surface, const std::vector<int>& cls,
+                                       const std::vector<std::size_t>& patch, const std::vector<int>* type = nullptr)
+{
+  Partition_score s;
+  double total = 0, right = 0;
+  std::map<int, double> surface_area;
+  std::map<std::size_t, double> patch_area;
+  std::map<std::pair<int, std::size_t>, double> both;
+  for(face_descriptor f : m.faces())
+  {
+    const std::size_t src = source[f];
+    if(cls[src] == cut_open_class) continue;
+    const double a = CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, m));
+    total += a;
+    if(type && (*type)[f] == cls[src]) right += a;
+    surface_area[surface[src]] += a;
+    patch_area[patch[f]] += a;
+    both[{surface[src], patch[f]}] += a;
+  }
+  if(type && total > 0) s.type_share = right / total;
+  s.surfaces = surface_area.size();
+  std::set<std::size_t> used;
+  for(const auto& sa : surface_area)
+    for(const auto& pa : patch_area)
+    {
+      auto it = both.find({sa.first, pa.first});
+      if(it == both.end()) continue;
+      if(it->second / (sa.second + pa.second - it->second) > 0.8 && used.insert(pa.first).second) { ++s.matched; break; }
+    }
+
+  // boundary distances: from the midpoints of patch boundary edges to the B-rep boundaries
+  const auto brep = label_boundaries(input, [&](face_descriptor f) { return surface[f]; });
+  const auto cells = label_boundaries(m, [&](face_descriptor f) { return patch[f]; });
+  if(brep.empty() || cells.empty()) return s;
+  const double h = mean_edge_length(input);
+  typedef std::vector<K::Segment_3>::const_iterator Iterator;
+  typedef CGAL::AABB_segment_primitive<K, Iterator> Primitive;
+  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(brep.begin(), brep.end());
+  tree.accelerate_distance_queries();
+  std::vector<double> d;
+  for(const K::Segment_3& seg : cells)
+    d.push_back(std::sqrt(CGAL::to_double(tree.squared_distance(CGAL::midpoint(seg.source(), seg.target())))) / h);
+  for(double x : d) s.mean_distance += x / double(d.size());
+  std::sort(d.begin(), d.end());
+  s.p95_distance = d[std::size_t(0.95 * double(d.size() - 1))];
+  return s;
+}
+
+} // namespace scoring
+
+#endif
