@@ -7,6 +7,7 @@ target_link_libraries(curvature_benchmark PRIVATE CGAL::Surface_mesh_patch_layou
 
 # Every stage of the pipeline on CAD parts (default: the parts in data/).
 add_executable(pipeline_benchmark pipeline_benchmark.cpp)
+target_include_directories(pipeline_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/benchmark)
 target_link_libraries(pipeline_benchmark PRIVATE CGAL::Surface_mesh_patch_layout benchmark::benchmark)
 target_compile_definitions(pipeline_benchmark PRIVATE SMPL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 

@@ -9,18 +9,16 @@
 //   curvature_benchmark [--benchmark_filter=...]
 
 #include "analytic_surfaces.h"
+#include "peers.h"
 
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 
-#include <CGAL/Monge_via_jet_fitting.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 #include <vector>
 
 namespace PL = CGAL::Surface_mesh_patch_layout;
@@ -54,37 +52,9 @@ void normal_cycle(const Mesh& m, std::vector<Estimate>& out)
 
 void jet_fitting(const Mesh& m, std::vector<Estimate>& out)
 {
-  typedef CGAL::Monge_via_jet_fitting<K> Monge_via_jet_fitting;
-  std::vector<K::Point_3> pts;
-  std::vector<vertex_descriptor> ring, next_ring;
-  std::set<vertex_descriptor> seen;
-  for(vertex_descriptor v : m.vertices())
-  {
-    // the 2-ring of v
-    seen.clear(); ring.assign(1, v); seen.insert(v);
-    pts.assign(1, m.point(v));
-    for(int k = 0; k < 2; ++k)
-    {
-      next_ring.clear();
-      for(vertex_descriptor u : ring)
-        for(vertex_descriptor w : vertices_around_target(m.halfedge(u), m))
-          if(seen.insert(w).second) { next_ring.push_back(w); pts.push_back(m.point(w)); }
-      ring.swap(next_ring);
-    }
-    Monge_via_jet_fitting fitter;
-    const Monge_via_jet_fitting::Monge_form f = fitter(pts.begin(), pts.end(), 2, 2);
-    // The Monge form is z = (k1 x^2 + k2 y^2) / 2 along its normal, so a convex surface
-    // has negative k1, k2 when that normal points outward: flip to our convention
-    // (convex is positive), using the mesh normal at v as "outward".
-    K::Vector_3 n = CGAL::NULL_VECTOR;
-    for(auto fa : faces_around_target(m.halfedge(v), m))
-      if(fa != Mesh::null_face()) n = n + CGAL::Polygon_mesh_processing::compute_face_normal(fa, m);
-    const double s = (f.normal_direction() * n) > 0 ? -1 : 1;
-    double k1 = s * f.principal_curvatures(0), k2 = s * f.principal_curvatures(1);
-    K::Vector_3 d1 = f.maximal_principal_direction(), d2 = f.minimal_principal_direction();
-    if(std::abs(k1) >= std::abs(k2)) out[v.idx()] = {k1, k2, d2};
-    else out[v.idx()] = {k2, k1, d1};
-  }
+  std::vector<peers::Jet_curvatures> c;
+  peers::jet_fitting_curvatures(m, c);
+  for(std::size_t i = 0; i < c.size(); ++i) out[i] = {c[i].k_max, c[i].k_min, c[i].d_min};
 }
 
 double median(std::vector<double> v)

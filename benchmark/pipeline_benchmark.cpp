@@ -1,12 +1,19 @@
 // Copyright (c) 2026 The Surface_mesh_patch_layout authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Times each stage of the pipeline on CAD parts, one benchmark per stage and part.
+// Times each stage of the pipeline on CAD parts, one benchmark per stage and part, and
+// in the same run the CGAL peers on the same meshes (benchmark/peers.h): jet-fitting
+// curvatures, VSA with as many proxies as B-rep surfaces (NAME.gt beside the part, else
+// 26) and plane region growing.
 //
-//   pipeline_benchmark [--part=FILE.off ...] [--benchmark_...]
+//   pipeline_benchmark [--part=FILE.off ...] [--no-peers] [--benchmark_...]
 //
-// Without --part, runs on the parts shipped in data/. Counters: triangles, and
-// ns_per_triangle (wall time of one run of the stage divided by the triangle count).
+// Without --part, runs on the parts shipped in data/; for the size series, the parts of
+// benchmark/make_size_series.py. Counters: triangles, ns_per_triangle (wall time of one
+// run divided by the triangle count), and for the whole pipeline and the peers the peak
+// heap memory they use beyond their input, per triangle and relative to the heap size of
+// the Surface_mesh (memory_ratio). A summary table with the ratios to the peers follows
+// Google Benchmark's output. Single-threaded unless a stage is given Parallel_tag.
 
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
@@ -18,9 +25,21 @@
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 
+#include "peers.h"
+
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <new>
+#include <set>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -35,6 +54,44 @@ typedef PL::Principal_curvatures<K> Curvatures;
 #define SMPL_DATA_DIR "data"
 #endif
 
+// ---- heap accounting: every operator new of the process, with its usable size ----------
+namespace heap {
+std::atomic<std::size_t> current{0}, peak{0};
+inline void add(void* p)
+{
+  const std::size_t now = current += malloc_usable_size(p);
+  std::size_t old = peak.load();
+  while(now > old && !peak.compare_exchange_weak(old, now)) {}
+}
+inline void remove(void* p) { current -= malloc_usable_size(p); }
+inline void* allocate(std::size_t n)
+{
+  void* p = std::malloc(n == 0 ? 1 : n);
+  if(!p) throw std::bad_alloc();
+  add(p);
+  return p;
+}
+inline void release(void* p) noexcept { if(p) { remove(p); std::free(p); } }
+// Peak bytes allocated by f beyond what was allocated before it ran.
+template <class F>
+std::size_t peak_of(F&& f)
+{
+  const std::size_t base = current.load();
+  peak = base;
+  f();
+  return peak.load() - base;
+}
+} // namespace heap
+
+void* operator new(std::size_t n) { return heap::allocate(n); }
+void* operator new[](std::size_t n) { return heap::allocate(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { try { return heap::allocate(n); } catch(...) { return nullptr; } }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { try { return heap::allocate(n); } catch(...) { return nullptr; } }
+void operator delete(void* p) noexcept { heap::release(p); }
+void operator delete[](void* p) noexcept { heap::release(p); }
+void operator delete(void* p, std::size_t) noexcept { heap::release(p); }
+void operator delete[](void* p, std::size_t) noexcept { heap::release(p); }
+
 namespace {
 
 // Everything a stage needs from the stages before it, computed once per part.
@@ -42,6 +99,8 @@ struct Part
 {
   std::string name;
   Mesh mesh;
+  std::size_t mesh_bytes = 0;       // heap size of the Surface_mesh
+  std::size_t brep_surfaces = 26;   // proxies for VSA
   std::vector<Curvatures> vertex_curv, face_curv;
   std::vector<std::size_t> initial, region;
   PL::Feature_graph<Mesh> graph;
@@ -62,6 +121,17 @@ std::unique_ptr<Part> load(const std::string& path)
     std::cerr << "cannot read " << path << "\n";
     return nullptr;
   }
+  {
+    Mesh copy;
+    p->mesh_bytes = heap::peak_of([&] { copy = p->mesh; });
+  }
+  {
+    std::ifstream gt(std::filesystem::path(path).replace_extension(".gt"));
+    std::set<int> surfaces;
+    int s, c;
+    while(gt >> s >> c) surfaces.insert(s);
+    if(!surfaces.empty()) p->brep_surfaces = surfaces.size();
+  }
   p->vertex_curv.resize(p->mesh.number_of_vertices());
   p->face_curv.resize(p->mesh.number_of_faces());
   PL::estimate_vertex_principal_curvatures(p->mesh, vmap(*p));
@@ -79,16 +149,72 @@ std::unique_ptr<Part> load(const std::string& path)
   return p;
 }
 
+// with_memory: also measure the peak heap of one extra run
 template <class Stage>
-void register_stage(const std::string& stage, Part* p, Stage stage_fn)
+void register_stage(const std::string& stage, Part* p, Stage stage_fn, bool with_memory = false)
 {
-  benchmark::RegisterBenchmark((stage + "/" + p->name).c_str(), [p, stage_fn](benchmark::State& state) {
+  benchmark::RegisterBenchmark((stage + "/" + p->name).c_str(), [p, stage_fn, with_memory](benchmark::State& state) {
     for(auto _ : state) stage_fn(*p);
-    state.counters["triangles"] = double(p->mesh.number_of_faces());
+    const double n = double(p->mesh.number_of_faces());
+    state.counters["triangles"] = n;
     state.counters["ns_per_triangle"] = benchmark::Counter(
-      double(p->mesh.number_of_faces()) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+      n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    if(with_memory)
+    {
+      const double bytes = double(heap::peak_of([&] { stage_fn(*p); }));
+      state.counters["peak_bytes_per_triangle"] = bytes / n;
+      state.counters["mesh_bytes_per_triangle"] = double(p->mesh_bytes) / n;
+      state.counters["memory_ratio"] = bytes / double(p->mesh_bytes);
+    }
   })->Unit(benchmark::kMillisecond);
 }
+
+// Collects the results for the summary table with the ratios to the peers.
+class Summary_reporter : public benchmark::ConsoleReporter
+{
+public:
+  struct Result { double ns_per_triangle = 0, memory_ratio = 0; };
+  std::map<std::string, std::map<std::string, Result>> by_part; // part -> stage -> result
+
+  void ReportRuns(const std::vector<Run>& runs) override
+  {
+    benchmark::ConsoleReporter::ReportRuns(runs);
+    for(const Run& run : runs)
+    {
+      const std::string name = run.benchmark_name();
+      const std::size_t slash = name.find('/');
+      if(slash == std::string::npos || run.iterations == 0) continue;
+      Result r;
+      auto it = run.counters.find("triangles");
+      if(it != run.counters.end() && it->second.value > 0)
+        r.ns_per_triangle = run.GetAdjustedRealTime() * 1e6 / it->second.value; // the unit is ms
+      auto m = run.counters.find("memory_ratio");
+      if(m != run.counters.end()) r.memory_ratio = m->second.value;
+      by_part[name.substr(slash + 1)][name.substr(0, slash)] = r;
+    }
+  }
+
+  void print_summary() const
+  {
+    std::printf("\n| part | whole pipeline (us/tri) | memory / mesh | jet fitting (us/tri, x pipeline) | VSA (us/tri, x pipeline) | "
+                "plane region growing (us/tri, x pipeline) |\n|---|---|---|---|---|---|\n");
+    for(const auto& part : by_part)
+    {
+      auto get = [&](const char* stage) { auto it = part.second.find(stage); return it == part.second.end() ? Result() : it->second; };
+      const Result ours = get("all_whole_pipeline");
+      if(!(ours.ns_per_triangle > 0)) continue;
+      auto peer = [&](const char* stage) {
+        const Result r = get(stage);
+        char buf[64];
+        if(r.ns_per_triangle > 0) std::snprintf(buf, sizeof buf, "%.2f (%.1fx)", r.ns_per_triangle * 1e-3, r.ns_per_triangle / ours.ns_per_triangle);
+        else std::snprintf(buf, sizeof buf, "-");
+        return std::string(buf);
+      };
+      std::printf("| %s | %.2f | %.2f | %s | %s | %s |\n", part.first.c_str(), ours.ns_per_triangle * 1e-3, ours.memory_ratio,
+                  peer("peer_jet_fitting_curvatures").c_str(), peer("peer_vsa").c_str(), peer("peer_plane_region_growing").c_str());
+    }
+  }
+};
 
 } // namespace
 
@@ -96,8 +222,10 @@ int main(int argc, char** argv)
 {
   std::vector<std::string> paths;
   std::vector<char*> rest;
+  bool peers = true;
   for(int i = 0; i < argc; ++i)
     if(std::strncmp(argv[i], "--part=", 7) == 0) paths.push_back(argv[i] + 7);
+    else if(std::strcmp(argv[i], "--no-peers") == 0) peers = false;
     else rest.push_back(argv[i]);
   if(paths.empty())
     for(const char* n : {"small_box", "small_tapered"}) paths.push_back(std::string(SMPL_DATA_DIR) + "/" + n + ".off");
@@ -156,17 +284,35 @@ int main(int argc, char** argv)
       auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
       PL::split_along_patch_layout(m, g, layout, patch, type, source);
       benchmark::DoNotOptimize(m.number_of_faces());
-    });
+    }, true);
     register_stage("1-4_compute_feature_graph", p, [](Part& q) {
       std::vector<std::size_t> r(q.mesh.number_of_faces());
       auto g = PL::compute_feature_graph(q.mesh, rmap(r, q.mesh));
       benchmark::DoNotOptimize(g.nodes.data());
     });
+    if(!peers) continue;
+    register_stage("peer_jet_fitting_curvatures", p, [](Part& q) {
+      std::vector<peers::Jet_curvatures> c;
+      peers::jet_fitting_curvatures(q.mesh, c);
+      benchmark::DoNotOptimize(c.data());
+    }, true);
+    register_stage("peer_vsa", p, [](Part& q) {
+      auto proxy = peers::vsa_partition(q.mesh, q.brep_surfaces);
+      benchmark::DoNotOptimize(proxy.data());
+    }, true);
+    register_stage("peer_plane_region_growing", p, [](Part& q) {
+      double h = 0;
+      for(auto e : q.mesh.edges()) h += std::sqrt(CGAL::squared_distance(q.mesh.point(q.mesh.source(q.mesh.halfedge(e))), q.mesh.point(q.mesh.target(q.mesh.halfedge(e)))));
+      auto label = peers::plane_region_growing_partition(q.mesh, h / double(q.mesh.number_of_edges()));
+      benchmark::DoNotOptimize(label.data());
+    }, true);
   }
 
   int n = int(rest.size());
   benchmark::Initialize(&n, rest.data());
-  benchmark::RunSpecifiedBenchmarks();
+  Summary_reporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print_summary();
   benchmark::Shutdown();
   return 0;
 }
