@@ -80,6 +80,34 @@ def tapered_part(r0, r1):
     return build
 
 
+def pocket_part(radius):
+    """A plate with a pocket: its top face has a hole (two boundary loops)."""
+    def build():
+        plate = gmsh.model.occ.addBox(0, 0, 0, 4, 3, 0.8)
+        pocket = gmsh.model.occ.addBox(1.2, 0.9, 0.3, 1.6, 1.2, 1)
+        cut, _ = gmsh.model.occ.cut([(3, plate)], [(3, pocket)])
+        gmsh.model.occ.synchronize()
+        fillet_every_edge(cut[0][1], radius)
+    return build
+
+
+def sharp_box_part():
+    """A box with sharp edges and no fillets."""
+    def build():
+        gmsh.model.occ.addBox(0, 0, 0, 4, 3, 2)
+        gmsh.model.occ.synchronize()
+    return build
+
+
+def disc_part(radius):
+    """A cylinder with filleted rims: two feature edges that are closed loops, no node."""
+    def build():
+        v = gmsh.model.occ.addCylinder(0, 0, 0, 0, 0, 0.8, 1.5)
+        gmsh.model.occ.synchronize()
+        fillet_every_edge(v, radius)
+    return build
+
+
 # name: (builder, mesh size, options); the ratio of fillet radius to mesh size is that of
 # the development parts (4 to 6), the parts are small enough to keep the files small.
 # Options: noise (Gaussian sigma on the vertices), open_bottom (remove the plane at the
@@ -93,6 +121,12 @@ PARTS = {
     "small_tapered": (tapered_part(0.12, 0.35), 0.05, {}),
     "small_tray": (slot_part(0.15), 0.045, {"open_bottom": True}),
     "small_gable": (gable_part(0.2), 0.05, {}),
+    # unusual input (tests of issue 8)
+    "small_pocket": (pocket_part(0.1), 0.04, {}),
+    "small_sharp_box": (sharp_box_part(), 0.1, {}),
+    "coarse_box": (box_part(4, 3, 2, 0.4), 0.3, {}),
+    "thin_plate": (box_part(4, 3, 0.7, 0.2), 0.045, {}),
+    "small_disc": (disc_part(0.15), 0.05, {}),
 }
 
 

@@ -5,6 +5,7 @@
 // Each stage is a function below; main() reads, runs the stages, writes the outputs.
 
 #include "json_writer.h"
+#include "read_input.h"
 #include "tool_options.h"
 
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
@@ -39,11 +40,7 @@ typedef PL::Patch_layout<Mesh, K::FT> Layout;
 
 namespace {
 
-// Thrown for input the tool cannot process: it exits with code 1.
-struct Input_error : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
+using tool::Input_error;
 
 // Wall-clock seconds per stage, in the order they ran.
 struct Stage_timer
@@ -81,21 +78,6 @@ void check_outputs(const Tool_options& o)
   for(const std::string* out : {&o.output_ply, &o.report_json, &o.curvature_ply, &o.curves_txt})
     if(!out->empty() && same_file(*out, o.input))
       throw Usage_error("output '" + *out + "' would overwrite the input");
-}
-
-Mesh read_input(const std::string& path)
-{
-  std::error_code ec;
-  if(!std::filesystem::is_regular_file(path, ec))
-    throw Input_error("cannot read '" + path + "': no such file");
-  Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(path, mesh) )
-    throw Input_error("cannot read '" + path + "' as a polygon mesh (OFF, OBJ, PLY or STL)");
-  if(mesh.number_of_faces() == 0)
-    throw Input_error("'" + path + "' has no faces");
-  if(!CGAL::is_triangle_mesh(mesh))
-    throw Input_error("'" + path + "' is not a triangle mesh");
-  return mesh;
 }
 
 struct Curvature_result
@@ -209,7 +191,9 @@ struct Result_mesh
   std::size_t not_inserted = 0;
 };
 
-Result_mesh make_result_mesh(const Mesh& input, const Feature_graph_result& fg, const Layout& layout, bool cut)
+// input_face: per face of `input`, the face of the file it comes from (see read_input.h)
+Result_mesh make_result_mesh(const Mesh& input, const std::vector<std::size_t>& input_face, const Feature_graph_result& fg,
+                             const Layout& layout, bool cut)
 {
   Result_mesh r;
   r.mesh = input;
@@ -233,7 +217,7 @@ Result_mesh make_result_mesh(const Mesh& input, const Feature_graph_result& fg, 
   {
     p_patch[f] = int(patch[f]);
     p_type[f] = int(type[f]);
-    p_source[f] = int(source[f]);
+    p_source[f] = int(input_face[source[f]]);
     p_region[f] = int(fg.region[source[f]]);
     // face patches light, one colour each; fillets blue, node patches red
     color[f] = type[f] == PL::Cell_type::FACE_PATCH ? color_of(patch[f], 0.25, 0.97)
@@ -355,17 +339,27 @@ void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g, cons
   j.end_array();
 }
 
-void write_report(const std::string& path, const Tool_options& o, const Mesh& mesh, const Curvature_result& c,
+void write_report(const std::string& path, const Tool_options& o, const tool::Input_mesh& input, const Curvature_result& c,
                   const Feature_graph_result& fg, const std::vector<Feature_curve>& curves, const Layout& layout,
                   const Result_mesh& result, const Stage_timer& timer)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
+  const Mesh& mesh = input.mesh;
   Json_writer j(os);
   j.begin_object();
   j.field("input", o.input);
   j.field("vertices", (unsigned long)mesh.number_of_vertices());
   j.field("faces", (unsigned long)mesh.number_of_faces());
+  const tool::Repairs& r = input.repairs; // what was done to the file's polygons to get that mesh
+  j.key("repairs").begin_object();
+  j.field("merged_duplicate_points", (unsigned long)r.merged_duplicate_points);
+  j.field("removed_degenerate_polygons", (unsigned long)r.removed_degenerate_polygons);
+  j.field("split_non_manifold_vertices", (unsigned long)r.split_non_manifold_vertices);
+  j.field("triangulated_polygons", (unsigned long)r.triangulated_polygons);
+  j.field("removed_zero_area_faces", (unsigned long)r.removed_zero_area_faces);
+  j.field("removed_isolated_vertices", (unsigned long)r.removed_isolated_vertices);
+  j.end_object();
   j.key("parameters").begin_object();
   j.field("curvature_ball_radius", c.ball_radius);
   j.field("flatness_threshold", fg.graph.flatness_threshold);
@@ -399,20 +393,30 @@ int run(const Tool_options& o)
   check_outputs(o);
   Stage_timer io_timer, timer;
   timer.verbose = !o.quiet;
-  const Mesh mesh = io_timer.run("read", [&] { return read_input(o.input); });
+  const tool::Input_mesh input = io_timer.run("read", [&] { return tool::read_input(o.input); });
+  const Mesh& mesh = input.mesh;
   const Curvature_result curv = timer.run("curvatures", [&] { return compute_curvatures(mesh, o); });
   const Feature_graph_result fg = timer.run("feature_graph", [&] { return compute_regions(mesh, curv, o); });
   const std::vector<Feature_curve> curves = timer.run("smoothing", [&] { return smooth_curves(mesh, curv, fg, o); });
   const Layout layout = timer.run("patch_layout", [&] { return compute_layout(mesh, curv, fg, curves); });
-  const Result_mesh result = timer.run(o.no_cut ? "labelling" : "cutting", [&] { return make_result_mesh(mesh, fg, layout, !o.no_cut); });
+  const Result_mesh result = timer.run(o.no_cut ? "labelling" : "cutting", [&] { return make_result_mesh(mesh, input.input_face, fg, layout, !o.no_cut); });
 
   if(!o.curvature_ply.empty()) write_curvature_ply(o.curvature_ply, mesh, curv);
   write_ply(o.output_ply, result.mesh);
   if(!o.curves_txt.empty()) write_curves_txt(o.curves_txt, mesh, layout);
-  if(!o.report_json.empty()) write_report(o.report_json, o, mesh, curv, fg, curves, layout, result, timer);
+  if(!o.report_json.empty()) write_report(o.report_json, o, input, curv, fg, curves, layout, result, timer);
 
-  std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
-            << " faces\nfeature graph: " << fg.graph.regions.size() << " faces, "
+  std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces() << " faces\n";
+  if(input.repairs.any())
+  {
+    const tool::Repairs& r = input.repairs;
+    std::cout << "input repaired: " << r.merged_duplicate_points << " duplicate points merged, "
+              << r.removed_degenerate_polygons << " degenerate polygons removed, " << r.split_non_manifold_vertices
+              << " non-manifold vertices split, " << r.triangulated_polygons << " polygons triangulated, "
+              << r.removed_zero_area_faces << " zero-area faces removed, " << r.removed_isolated_vertices
+              << " isolated vertices removed\n";
+  }
+  std::cout << "feature graph: " << fg.graph.regions.size() << " faces, "
             << fg.graph.number_of_feature_edges() << " edges, " << fg.graph.nodes.size() << " nodes"
             << "\npatch layout: " << layout.number_of_cells(PL::Cell_type::FACE_PATCH) << " face patches, "
             << layout.number_of_cells(PL::Cell_type::FILLET) << " fillets, "

@@ -16,7 +16,6 @@
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
 
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -26,6 +25,7 @@
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <map>
 #include <queue>
 #include <set>
@@ -297,17 +297,43 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     }
   }
 
-  // ---- triangulate the split faces, keeping their sources
-  struct Source_visitor : public CGAL::Polygon_mesh_processing::Triangulate_faces::Default_visitor<TriangleMesh>
+  // ---- triangulate the split faces, keeping their sources. Their corners lie on the
+  // boundary of their input triangle, in order, so they are convex (up to straight
+  // angles): ears are cut, the best-shaped first, each by one Euler split; no
+  // constrained triangulation (which loops on the self-touching outlines that snapping
+  // can make).
+  std::vector<face_descriptor> polygons;
+  for(face_descriptor f : faces(tm))
+    if(halfedges_around_face(halfedge(f, tm), tm).size() > 3) polygons.push_back(f);
+  for(face_descriptor f : polygons)
   {
-    Origin* origin;
-    std::size_t current = 0;
-    void before_subface_creations(face_descriptor f) { current = (*origin)[f]; }
-    void after_subface_created(face_descriptor f) { origin->set(f, current); }
-  };
-  Source_visitor visitor;
-  visitor.origin = &origin;
-  CGAL::Polygon_mesh_processing::triangulate_faces(tm, CGAL::parameters::visitor(visitor));
+    const std::size_t src = origin[f];
+    Vec3 normal; // Newell's normal of the outline
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+      normal += cross(P(source(h, tm)), P(target(h, tm)));
+    normal = normalized(normal);
+    face_descriptor current = f;
+    while(halfedges_around_face(halfedge(current, tm), tm).size() > 3)
+    {
+      // the ear at the target of h: from source(h) over target(h) to target(next(h))
+      halfedge_descriptor best = GT::null_halfedge();
+      double best_quality = -std::numeric_limits<double>::infinity();
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(current, tm), tm))
+      {
+        const Vec3 a = P(source(h, tm)), b = P(target(h, tm)), c = P(target(next(h, tm), tm));
+        const double twice_area = dot(cross(b - a, c - b), normal); // > 0: a convex corner
+        const double longest = std::max({squared_distance(a, b), squared_distance(b, c), squared_distance(c, a)});
+        const double quality = longest > 0 ? twice_area / longest : -1; // ~ the smallest angle
+        if(quality > best_quality) { best_quality = quality; best = h; }
+      }
+      // cut the triangle (source(best), target(best), target(next(best))) off the face
+      const halfedge_descriptor from = prev(best, tm), to = next(best, tm);
+      const halfedge_descriptor nh = CGAL::Euler::split_face(from, to, tm);
+      origin.set(face(nh, tm), src);
+      origin.set(face(opposite(nh, tm), tm), src);
+      current = halfedges_around_face(halfedge(face(nh, tm), tm), tm).size() > 3 ? face(nh, tm) : face(opposite(nh, tm), tm);
+    }
+  }
 
   // ---- labels: flood from the curves' sides, the rest from the input labels
   auto label_map = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);

@@ -7,27 +7,64 @@
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
+#include <CGAL/boost/graph/properties.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_patch_layout {
 namespace internal {
 
-// Throws `Invalid_input` unless `tm` is a non-empty triangle mesh with finite coordinates.
-// `where` names the calling function in the message.
+// Throws `Invalid_input` unless `tm` is a non-empty triangle mesh with finite coordinates,
+// no isolated or non-manifold vertices and no zero-area faces (each message names the
+// CGAL function that repairs it). `where` names the calling function in the message.
 template <class TriangleMesh, class VertexPointMap>
 void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* where)
 {
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  const std::string w(where);
   if(faces(tm).empty())
-    throw Invalid_input(std::string(where) + ": the mesh has no faces");
+    throw Invalid_input(w + ": the mesh has no faces");
   if(!CGAL::is_triangle_mesh(tm))
-    throw Invalid_input(std::string(where) + ": the mesh is not a triangle mesh (triangulate it first)");
+    throw Invalid_input(w + ": the mesh is not a triangle mesh (CGAL::Polygon_mesh_processing::triangulate_faces)");
+  std::size_t isolated = 0;
   for(auto v : vertices(tm))
+  {
     if(!is_finite(Vec3::from(get(vpm, v))))
-      throw Invalid_input(std::string(where) + ": the mesh has a vertex with a non-finite coordinate");
+      throw Invalid_input(w + ": the mesh has a vertex with a non-finite coordinate");
+    if(halfedge(v, tm) == Graph_traits::null_halfedge()) ++isolated;
+  }
+  if(isolated > 0)
+    throw Invalid_input(w + ": the mesh has " + std::to_string(isolated) +
+                        " isolated vertices (CGAL::Polygon_mesh_processing::remove_isolated_vertices)");
+  // a vertex is non-manifold when its halfedges form more than one fan: fewer halfedges
+  // around it than point to it
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  std::vector<std::size_t> incoming(num_vertices(tm), 0);
+  for(auto h : halfedges(tm)) ++incoming[get(vim, target(h, tm))];
+  std::size_t non_manifold = 0;
+  for(auto v : vertices(tm))
+    if(std::size_t(halfedges_around_target(v, tm).size()) != incoming[get(vim, v)]) ++non_manifold;
+  if(non_manifold > 0)
+    throw Invalid_input(w + ": the mesh has " + std::to_string(non_manifold) +
+                        " non-manifold vertices (CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices)");
+  std::size_t degenerate = 0;
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
+               c = Vec3::from(get(vpm, target(next(h, tm), tm)));
+    const double longest = std::max({squared_distance(a, b), squared_distance(b, c), squared_distance(c, a)});
+    // zero area up to rounding: the height on the longest edge below 1e-10 of its length
+    if(!(squared_norm(cross(b - a, c - a)) > 1e-20 * longest * longest)) ++degenerate;
+  }
+  if(degenerate > 0)
+    throw Invalid_input(w + ": the mesh has " + std::to_string(degenerate) +
+                        " faces of zero area (CGAL::Polygon_mesh_processing::remove_degenerate_faces)");
 }
 
 // Mean length of the edges of `tm`: the package's unit of length for scale-aware defaults.

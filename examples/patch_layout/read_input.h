@@ -1,0 +1,180 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The tool's input: any polygon file CGAL reads, turned into a clean triangle mesh with
+// CGAL's soup and mesh repair functions, or refused with a message. What was repaired
+// is counted for the report; every face remembers the input face (in file order) it
+// comes from.
+
+#ifndef SMPL_TOOL_READ_INPUT_H
+#define SMPL_TOOL_READ_INPUT_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tool {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+// Input the tool cannot process: reported as one "error: ..." line, exit code 1.
+struct Input_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct Repairs
+{
+  std::size_t merged_duplicate_points = 0;  // points at the same position as an earlier one
+  std::size_t removed_degenerate_polygons = 0; // with fewer than 3 distinct corners, or repeated
+  std::size_t split_non_manifold_vertices = 0; // copies made to separate the fans of a vertex
+  std::size_t triangulated_polygons = 0;    // polygons with more than 3 corners
+  std::size_t removed_zero_area_faces = 0;  // needles and caps, removed by edge collapses and flips
+  std::size_t removed_isolated_vertices = 0;
+  bool any() const
+  {
+    return merged_duplicate_points + removed_degenerate_polygons + split_non_manifold_vertices + triangulated_polygons +
+           removed_zero_area_faces + removed_isolated_vertices > 0;
+  }
+};
+
+struct Input_mesh
+{
+  Mesh mesh;                           // garbage collected: face indices 0..n-1
+  std::vector<std::size_t> input_face; // per face index: the polygon of the file it comes from
+  Repairs repairs;
+};
+
+inline bool zero_area(const Mesh& m, Mesh::Face_index f)
+{
+  const auto h = m.halfedge(f);
+  const K::Point_3 &a = m.point(m.source(h)), &b = m.point(m.target(h)), &c = m.point(m.target(m.next(h)));
+  const double longest = std::max({CGAL::squared_distance(a, b), CGAL::squared_distance(b, c), CGAL::squared_distance(c, a)});
+  return !(CGAL::cross_product(b - a, c - a).squared_length() > 1e-20 * longest * longest);
+}
+
+inline Input_mesh read_input(const std::string& path)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::error_code ec;
+  if(!std::filesystem::is_regular_file(path, ec))
+    throw Input_error("cannot read '" + path + "': no such file");
+  std::vector<K::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  bool read = false;
+  try { read = CGAL::IO::read_polygon_soup(path, points, polygons); }
+  catch(const std::exception&) { read = false; }
+  if(!read)
+    throw Input_error("cannot read '" + path + "' as a polygon mesh (OFF, OBJ, PLY or STL)");
+  if(polygons.empty())
+    throw Input_error("'" + path + "' has no faces");
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) || !std::isfinite(points[i].z()))
+      throw Input_error("'" + path + "': vertex " + std::to_string(i) + " has a non-finite coordinate");
+  for(const auto& p : polygons)
+    for(std::size_t v : p)
+      if(v >= points.size()) throw Input_error("'" + path + "': a face refers to vertex " + std::to_string(v) + ", which does not exist");
+
+  Input_mesh in;
+  Repairs& r = in.repairs;
+  // soup repairs that keep the order of the polygons, so that each can be traced back
+  const std::size_t before = points.size();
+  PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+  r.merged_duplicate_points = before - points.size();
+  std::vector<std::size_t> origin; // of each kept polygon
+  {
+    std::vector<std::vector<std::size_t>> kept;
+    for(std::size_t i = 0; i < polygons.size(); ++i)
+    {
+      std::vector<std::size_t> p = polygons[i];
+      p.erase(std::unique(p.begin(), p.end()), p.end()); // a corner repeated in a row
+      while(p.size() > 1 && p.front() == p.back()) p.pop_back();
+      std::vector<std::size_t> sorted = p;
+      std::sort(sorted.begin(), sorted.end());
+      if(p.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) { ++r.removed_degenerate_polygons; continue; }
+      kept.push_back(p);
+      origin.push_back(i);
+    }
+    polygons.swap(kept);
+  }
+  if(polygons.empty())
+    throw Input_error("'" + path + "' has no face with three distinct corners");
+  // an edge shared by more than two faces has no consistent surface around it
+  {
+    std::map<std::pair<std::size_t, std::size_t>, int> uses;
+    for(const auto& p : polygons)
+      for(std::size_t k = 0; k < p.size(); ++k)
+        ++uses[std::minmax(p[k], p[(k + 1) % p.size()])];
+    std::size_t non_manifold = 0;
+    for(const auto& u : uses) if(u.second > 2) ++non_manifold;
+    if(non_manifold > 0)
+      throw Input_error("'" + path + "' has " + std::to_string(non_manifold) +
+                        " edges shared by more than two faces (non-manifold edges): cannot lay out such a surface");
+  }
+  const std::size_t before_orient = points.size();
+  PMP::orient_polygon_soup(points, polygons); // splits non-manifold vertices, keeps the order of the polygons
+  r.split_non_manifold_vertices = points.size() - before_orient;
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    throw Input_error("'" + path + "' cannot be made an oriented manifold surface");
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, in.mesh);
+  if(in.mesh.number_of_faces() != polygons.size())
+    throw Input_error("'" + path + "': the faces do not form a surface");
+
+  auto input_face = in.mesh.add_property_map<Mesh::Face_index, std::size_t>("f:input_face").first;
+  {
+    std::size_t i = 0;
+    for(auto f : in.mesh.faces()) input_face[f] = origin[i++]; // faces are created in polygon order
+  }
+  // polygons with more than three corners
+  for(auto f : in.mesh.faces()) if(in.mesh.degree(f) > 3) ++r.triangulated_polygons;
+  if(r.triangulated_polygons > 0)
+  {
+    struct Visitor : PMP::Triangulate_faces::Default_visitor<Mesh>
+    {
+      Mesh::Property_map<Mesh::Face_index, std::size_t>* map = nullptr;
+      std::size_t current = 0;
+      void before_subface_creations(Mesh::Face_index f) { current = (*map)[f]; }
+      void after_subface_created(Mesh::Face_index f) { (*map)[f] = current; }
+    } visitor;
+    visitor.map = &input_face;
+    if(!PMP::triangulate_faces(in.mesh, CGAL::parameters::visitor(visitor)))
+      throw Input_error("'" + path + "': a polygon could not be triangulated");
+  }
+  // zero-area faces (collinear corners): removed by collapsing their short or flipping their long edge
+  std::size_t degenerate = 0;
+  for(auto f : in.mesh.faces()) if(zero_area(in.mesh, f)) ++degenerate;
+  if(degenerate > 0)
+  {
+    PMP::remove_degenerate_faces(in.mesh);
+    for(auto f : in.mesh.faces())
+      if(zero_area(in.mesh, f))
+        throw Input_error("'" + path + "' has faces of zero area that could not be removed");
+    r.removed_zero_area_faces = degenerate;
+  }
+  r.removed_isolated_vertices = PMP::remove_isolated_vertices(in.mesh);
+  if(in.mesh.number_of_faces() == 0)
+    throw Input_error("'" + path + "' has no face left after removing the degenerate ones");
+  in.mesh.collect_garbage();
+  for(auto f : in.mesh.faces()) in.input_face.push_back(input_face[f]);
+  in.mesh.remove_property_map(input_face);
+  return in;
+}
+
+} // namespace tool
+
+#endif
