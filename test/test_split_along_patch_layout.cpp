@@ -2,7 +2,9 @@
 // mesh covers the input exactly, every face knows its input face, cells match B-rep
 // surfaces; and the labelling of the input faces without cutting.
 
+#include "brep_scoring.h"
 #include "cad_parts.h"
+#include "layout_invariants.h"
 
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
 #include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
@@ -28,68 +30,15 @@ typedef Mesh::Face_index face_descriptor;
 
 namespace {
 
-struct Scores
-{
-  double type_share = 0;      // area share whose cell type is the B-rep class
-  std::size_t surfaces = 0;   // B-rep surfaces with a defined answer
-  std::size_t matched = 0;    // matched one to one by a cell with IoU > 0.8
-};
+using invariants::cells_connected;
 
-// `source[f]` is the input face (with its ground truth) of face f of `m`
-Scores score(const cad::Part& p, const Mesh& m, const std::vector<std::size_t>& source,
-             const std::vector<std::size_t>& patch, const std::vector<PL::Cell_type>& type)
+// The scores of the cut mesh `m` (face f from input face source[f]) against the part's B-rep.
+scoring::Partition_score score(const cad::Part& p, const Mesh& m, const std::vector<std::size_t>& source,
+                               const std::vector<std::size_t>& patch, const std::vector<PL::Cell_type>& type)
 {
-  Scores s;
-  double total = 0, right = 0;
-  std::map<int, double> surface_area;
-  std::map<std::size_t, double> patch_area;
-  std::map<std::pair<int, std::size_t>, double> both;
-  for(face_descriptor f : m.faces())
-  {
-    const std::size_t src = source[f];
-    if(p.brep_class[src] == cad::CUT_OPEN) continue;
-    const double a = PMP::face_area(f, m);
-    total += a;
-    if(int(type[f]) == p.brep_class[src]) right += a;
-    surface_area[p.surface[src]] += a;
-    patch_area[patch[f]] += a;
-    both[{p.surface[src], patch[f]}] += a;
-  }
-  s.type_share = right / total;
-  s.surfaces = surface_area.size();
-  std::set<std::size_t> used;
-  for(const auto& sa : surface_area)
-    for(const auto& pa : patch_area)
-    {
-      auto it = both.find({sa.first, pa.first});
-      if(it == both.end()) continue;
-      if(it->second / (sa.second + pa.second - it->second) > 0.8 && used.insert(pa.first).second) { ++s.matched; break; }
-    }
-  return s;
-}
-
-bool cells_connected(const Mesh& m, const std::vector<std::size_t>& patch)
-{
-  std::vector<char> seen(m.number_of_faces(), 0);
-  std::set<std::size_t> started;
-  for(face_descriptor f : m.faces())
-  {
-    if(seen[f]) continue;
-    if(!started.insert(patch[f]).second) return false; // a second piece of this cell
-    std::vector<face_descriptor> stack(1, f);
-    seen[f] = 1;
-    while(!stack.empty())
-    {
-      const face_descriptor x = stack.back();
-      stack.pop_back();
-      for(auto h : halfedges_around_face(m.halfedge(x), m))
-      {
-        const face_descriptor y = m.face(m.opposite(h));
-        if(y != Mesh::null_face() && !seen[y] && patch[y] == patch[x]) { seen[y] = 1; stack.push_back(y); }
-      }
-    }
-  }
-  return true;
+  std::vector<int> t(type.size());
+  for(std::size_t i = 0; i < type.size(); ++i) t[i] = int(type[i]);
+  return scoring::score_partition(p.mesh, m, source, p.surface, p.brep_class, patch, &t);
 }
 
 struct Cut_result
@@ -169,7 +118,7 @@ TEST_P(CellsOnPart, MatchTheBrepSurfacesOneToOne)
 {
   const cad::Part p = cad::load(GetParam());
   const Cut_result r = cut(p.mesh);
-  const Scores s = score(p, r.mesh, r.source, r.patch, r.type);
+  const auto s = score(p, r.mesh, r.source, r.patch, r.type);
   RecordProperty("type_share", std::to_string(s.type_share));
   EXPECT_GE(s.type_share, 0.97);
   EXPECT_EQ(s.matched, s.surfaces);
@@ -183,7 +132,7 @@ TEST(SplitAlongPatchLayout, NoisyBoxTypeShare)
 {
   const cad::Part p = cad::load("small_box_noisy");
   const Cut_result r = cut(p.mesh);
-  const Scores s = score(p, r.mesh, r.source, r.patch, r.type);
+  const auto s = score(p, r.mesh, r.source, r.patch, r.type);
   EXPECT_GE(s.type_share, 0.95);
   EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
 }
@@ -199,7 +148,7 @@ TEST(LabelFaces, EveryInputFaceInOneCellWithoutChangingTheMesh)
   PL::label_faces_with_patch_layout(p.mesh, g, layout, boost::make_iterator_property_map(patch.begin(), get(boost::face_index, p.mesh)),
                                     boost::make_iterator_property_map(type.begin(), get(boost::face_index, p.mesh)));
   for(face_descriptor f : p.mesh.faces()) { ASSERT_LT(patch[f], layout.cells.size()); source[f] = f; }
-  const Scores s = score(p, p.mesh, source, patch, type);
+  const auto s = score(p, p.mesh, source, patch, type);
   RecordProperty("type_share", std::to_string(s.type_share));
   EXPECT_GE(s.type_share, 0.95); // whole faces only: a band of half a face along every curve is off
 }

@@ -41,14 +41,19 @@ void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* wh
   if(isolated > 0)
     throw Invalid_input(w + ": the mesh has " + std::to_string(isolated) +
                         " isolated vertices (CGAL::Polygon_mesh_processing::remove_isolated_vertices)");
-  // a vertex is non-manifold when its halfedges form more than one fan: fewer halfedges
-  // around it than point to it
+  // a vertex is non-manifold when its faces form more than one fan: fewer halfedges
+  // around it than point to it, or more than one border halfedge pointing to it
   const auto vim = CGAL::get_initialized_vertex_index_map(tm);
-  std::vector<std::size_t> incoming(num_vertices(tm), 0);
-  for(auto h : halfedges(tm)) ++incoming[get(vim, target(h, tm))];
+  std::vector<std::size_t> incoming(num_vertices(tm), 0), incoming_border(num_vertices(tm), 0);
+  for(auto h : halfedges(tm))
+  {
+    ++incoming[get(vim, target(h, tm))];
+    if(face(h, tm) == Graph_traits::null_face()) ++incoming_border[get(vim, target(h, tm))];
+  }
   std::size_t non_manifold = 0;
   for(auto v : vertices(tm))
-    if(std::size_t(halfedges_around_target(v, tm).size()) != incoming[get(vim, v)]) ++non_manifold;
+    if(incoming_border[get(vim, v)] > 1 || std::size_t(halfedges_around_target(v, tm).size()) != incoming[get(vim, v)])
+      ++non_manifold;
   if(non_manifold > 0)
     throw Invalid_input(w + ": the mesh has " + std::to_string(non_manifold) +
                         " non-manifold vertices (CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices)");

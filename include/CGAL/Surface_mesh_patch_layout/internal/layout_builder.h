@@ -250,8 +250,14 @@ private:
         const double flat = flat_threshold(n, r);
         const vertex_descriptor w = nearest_flat_vertex(graph_.nodes[n].vertex, r, flat);
         if(w == Graph_traits::null_vertex()) continue;
-        const auto key = std::make_pair(r, std::size_t(get(vim_, w)));
+        auto key = std::make_pair(r, std::size_t(get(vim_, w)));
         auto it = by_region_vertex.find(key);
+        // the offset node of a node joined to n by an edge, within an edge length: the
+        // same geometric position at the resolution of the mesh (paper §4.1)
+        for(auto o = by_region_vertex.begin(); it == by_region_vertex.end() && o != by_region_vertex.end(); ++o)
+          if(o->first.first == r && joined(n, layout_.offset_nodes[o->second].node) &&
+             distance(point(w), point(layout_.offset_nodes[o->second].location)) < mean_edge_)
+            it = o;
         if(it == by_region_vertex.end())
         {
           typename Layout::Offset_node o;
@@ -263,6 +269,18 @@ private:
         }
         offset_node_of_[std::make_pair(n, r)] = it->second;
       }
+  }
+
+  // whether nodes a and b are the ends of one feature edge
+  bool joined(std::size_t a, std::size_t b) const
+  {
+    for(std::size_t e : graph_.nodes[a].edges)
+    {
+      const auto& edge = graph_.edges[e];
+      if(!edge.is_closed() && ((edge.source_node == a && edge.target_node == b) || (edge.source_node == b && edge.target_node == a)))
+        return true;
+    }
+    return false;
   }
 
   // Dijkstra on the mesh graph from v to the nearest vertex of the flat part of region r.
@@ -945,7 +963,12 @@ private:
                                 layout_.offset_nodes[c.start].region == r;
         if(offset_in_r || split_in_r) ids.push_back(i);
       }
-      Cell cell; // also for a region with no flat part and no curve (a closed component): every face has a cell
+      // A region bounded by feature edges but with no curve of its own has no flat part
+      // the rays reached (a region of a user graph that is all blend): its faces belong to
+      // the fillets and node patches around it. A region with no boundary at all (a closed
+      // component, a sphere) is one face patch.
+      if(ids.empty() && !graph_.regions[r].boundary_cycles.empty()) continue;
+      Cell cell;
       cell.type = Cell_type::FACE_PATCH;
       cell.source = r;
       chain_into_cycles(layout_, ids, cell.boundary);

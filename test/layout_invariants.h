@@ -1,0 +1,102 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What every patch layout must satisfy, whatever the input: cut along the layout, every
+// face is in exactly one cell, every cell is one connected set of faces and no cell is
+// empty, every curve was inserted, and open curves end at offset nodes.
+
+#ifndef SMPL_TEST_LAYOUT_INVARIANTS_H
+#define SMPL_TEST_LAYOUT_INVARIANTS_H
+
+#include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace invariants {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef Mesh::Face_index face_descriptor;
+
+// Whether the faces of each label form one connected piece (edge-adjacent).
+inline bool cells_connected(const Mesh& m, const std::vector<std::size_t>& patch)
+{
+  std::vector<char> seen(m.number_of_faces(), 0);
+  std::set<std::size_t> started;
+  for(face_descriptor f : m.faces())
+  {
+    if(seen[f]) continue;
+    if(!started.insert(patch[f]).second) return false; // a second piece of this cell
+    std::vector<face_descriptor> stack(1, f);
+    seen[f] = 1;
+    while(!stack.empty())
+    {
+      const face_descriptor x = stack.back();
+      stack.pop_back();
+      for(auto h : halfedges_around_face(m.halfedge(x), m))
+      {
+        const face_descriptor y = m.face(m.opposite(h));
+        if(y != Mesh::null_face() && !seen[y] && patch[y] == patch[x]) { seen[y] = 1; stack.push_back(y); }
+      }
+    }
+  }
+  return true;
+}
+
+// Checks the invariants (gtest failures, `what` names the case) on a copy of `input`.
+inline void expect_layout_invariants(const Mesh& input, const CGAL::Surface_mesh_patch_layout::Feature_graph<Mesh>& graph,
+                                     const CGAL::Surface_mesh_patch_layout::Patch_layout<Mesh, K::FT>& layout,
+                                     const std::string& what)
+{
+  namespace PL = CGAL::Surface_mesh_patch_layout;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const CGAL::Bbox_3 box = PMP::bbox(input);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  // open curves end at offset nodes
+  for(std::size_t i = 0; i < layout.curves.size(); ++i)
+  {
+    const auto& c = layout.curves[i];
+    if(c.closed || c.type == PL::Layout_curve_type::BORDER || c.locations.empty()) continue;
+    ASSERT_LT(c.start, layout.offset_nodes.size()) << what << ": curve " << i << " does not start at an offset node";
+    ASSERT_LT(c.end, layout.offset_nodes.size()) << what << ": curve " << i << " does not end at an offset node";
+    const auto p = [&](const PL::Patch_layout<Mesh, K::FT>::Face_location& l) { return PMP::construct_point(l, input); };
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(p(c.locations.front()), p(layout.offset_nodes[c.start].location))), 1e-9 * diagonal)
+      << what << ": curve " << i;
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(p(c.locations.back()), p(layout.offset_nodes[c.end].location))), 1e-9 * diagonal)
+      << what << ": curve " << i;
+  }
+  // cut: every face in one cell, cells connected and none empty, every curve inserted
+  Mesh m = input;
+  auto patch = m.add_property_map<face_descriptor, std::size_t>("f:patch").first;
+  auto type = m.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
+  auto source = m.add_property_map<face_descriptor, std::size_t>("f:source").first;
+  const std::size_t not_inserted = PL::split_along_patch_layout(m, graph, layout, patch, type, source);
+  EXPECT_EQ(not_inserted, 0u) << what << ": curve pieces not inserted";
+  std::vector<std::size_t> label;
+  std::set<std::size_t> used;
+  for(face_descriptor f : m.faces())
+  {
+    ASSERT_LT(patch[f], layout.cells.size()) << what << ": a face in no cell";
+    label.push_back(patch[f]);
+    used.insert(patch[f]);
+  }
+  EXPECT_EQ(used.size(), layout.cells.size()) << what << ": empty cells";
+  EXPECT_TRUE(cells_connected(m, label)) << what << ": a cell in several pieces";
+}
+
+} // namespace invariants
+
+#endif

@@ -1,0 +1,301 @@
+// Bad input gets a documented exception with a message; valid but unusual input gets a
+// valid layout (the invariants of layout_invariants.h), with the structure its geometry
+// has where the geometry defines one.
+
+#include "analytic_surfaces.h"
+#include "cad_parts.h"
+#include "layout_invariants.h"
+
+#include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace PL = CGAL::Surface_mesh_patch_layout;
+using cad::Mesh;
+typedef cad::K K;
+typedef Mesh::Face_index face_descriptor;
+typedef Mesh::Vertex_index vertex_descriptor;
+
+namespace {
+
+struct Result
+{
+  PL::Feature_graph<Mesh> graph;
+  PL::Patch_layout<Mesh, K::FT> layout;
+  std::size_t cells(PL::Cell_type t) const { return layout.number_of_cells(t); }
+};
+
+template <class NP = CGAL::parameters::Default_named_parameters>
+Result run(const Mesh& m, const NP& np = CGAL::parameters::default_values())
+{
+  Result r;
+  std::vector<std::size_t> region(m.number_of_faces());
+  r.graph = PL::compute_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)), np);
+  r.layout = PL::compute_patch_layout(m, r.graph);
+  return r;
+}
+
+// The message of the Invalid_input that running the pipeline on m throws ("" if none).
+std::string invalid_input_message(const Mesh& m)
+{
+  try { run(m); }
+  catch(const PL::Invalid_input& e) { return e.what(); }
+  return "";
+}
+
+Mesh tetrahedron()
+{
+  Mesh m;
+  const auto a = m.add_vertex(K::Point_3(0, 0, 0)), b = m.add_vertex(K::Point_3(1, 0, 0)),
+             c = m.add_vertex(K::Point_3(0, 1, 0)), d = m.add_vertex(K::Point_3(0, 0, 1));
+  m.add_face(a, c, b); m.add_face(a, b, d); m.add_face(a, d, c); m.add_face(b, c, d);
+  return m;
+}
+
+void expect_counts(const Result& r, std::size_t regions, std::size_t edges, std::size_t nodes, const std::string& what)
+{
+  EXPECT_EQ(r.graph.regions.size(), regions) << what;
+  EXPECT_EQ(r.graph.number_of_feature_edges(), edges) << what;
+  EXPECT_EQ(r.graph.nodes.size(), nodes) << what;
+}
+
+} // namespace
+
+// ---- bad input: a documented exception, with a message saying what is wrong ----------
+
+TEST(BadInput, EmptyMesh)
+{
+  EXPECT_NE(invalid_input_message(Mesh()).find("no faces"), std::string::npos);
+}
+
+TEST(BadInput, NotATriangleMesh)
+{
+  Mesh m;
+  const auto a = m.add_vertex(K::Point_3(0, 0, 0)), b = m.add_vertex(K::Point_3(1, 0, 0)),
+             c = m.add_vertex(K::Point_3(1, 1, 0)), d = m.add_vertex(K::Point_3(0, 1, 0));
+  m.add_face(a, b, c, d);
+  EXPECT_NE(invalid_input_message(m).find("not a triangle mesh"), std::string::npos);
+}
+
+TEST(BadInput, NonFiniteCoordinates)
+{
+  for(double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+  {
+    Mesh m = tetrahedron();
+    m.point(*m.vertices().begin()) = K::Point_3(bad, 0, 0);
+    EXPECT_NE(invalid_input_message(m).find("non-finite"), std::string::npos);
+  }
+}
+
+TEST(BadInput, IsolatedVertices)
+{
+  Mesh m = tetrahedron();
+  m.add_vertex(K::Point_3(5, 5, 5));
+  EXPECT_NE(invalid_input_message(m).find("isolated"), std::string::npos);
+}
+
+TEST(BadInput, ZeroAreaFace)
+{
+  // a cap: face (0, 2, 1) of the tetrahedron split at the midpoint m of edge 1-2
+  Mesh m;
+  const auto a = m.add_vertex(K::Point_3(0, 0, 0)), b = m.add_vertex(K::Point_3(1, 0, 0)),
+             c = m.add_vertex(K::Point_3(0, 1, 0)), d = m.add_vertex(K::Point_3(0, 0, 1)),
+             mid = m.add_vertex(K::Point_3(0.5, 0.5, 0));
+  m.add_face(a, c, mid); m.add_face(mid, c, b); m.add_face(mid, b, a);
+  m.add_face(a, b, d); m.add_face(a, d, c); m.add_face(b, c, d);
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(m));
+  EXPECT_NE(invalid_input_message(m).find("zero area"), std::string::npos);
+}
+
+TEST(BadInput, NonManifoldVertex)
+{
+  // two open fans of two triangles each around one vertex (a pinched vertex)
+  Mesh m;
+  const auto o = m.add_vertex(K::Point_3(0, 0, 0));
+  const auto a = m.add_vertex(K::Point_3(1, 0, 0)), b = m.add_vertex(K::Point_3(1, 1, 0)), c = m.add_vertex(K::Point_3(0, 1, 0));
+  const auto e = m.add_vertex(K::Point_3(-1, 0, 0.5)), f = m.add_vertex(K::Point_3(-1, -1, 0.5)), g = m.add_vertex(K::Point_3(0, -1, 0.5));
+  m.add_face(o, a, b); m.add_face(o, b, c);
+  m.add_face(o, e, f); m.add_face(o, f, g);
+  ASSERT_EQ(m.number_of_faces(), 4u);
+  const std::string message = invalid_input_message(m);
+  EXPECT_NE(message.find("non-manifold"), std::string::npos) << message;
+}
+
+TEST(BadInput, ExtremeScalesGiveTheSameLayout)
+{
+  const cad::Part p = cad::load("small_box");
+  for(double scale : {1e8, 1e-8})
+  {
+    Mesh m = p.mesh;
+    for(vertex_descriptor v : m.vertices()) m.point(v) = K::Point_3(m.point(v).x() * scale, m.point(v).y() * scale, m.point(v).z() * scale);
+    const Result r = run(m);
+    const std::string what = "scale " + std::to_string(scale);
+    expect_counts(r, 6, 12, 8, what);
+    EXPECT_EQ(r.layout.cells.size(), 26u) << what;
+    invariants::expect_layout_invariants(m, r.graph, r.layout, what);
+  }
+}
+
+// ---- valid but unusual input ------------------------------------------------------------
+
+TEST(UnusualInput, SeveralConnectedComponentsAreEachLaidOut)
+{
+  const cad::Part p = cad::load("small_box");
+  Mesh m = p.mesh;
+  Mesh moved = p.mesh;
+  for(vertex_descriptor v : moved.vertices()) moved.point(v) = moved.point(v) + K::Vector_3(10, 0, 0);
+  CGAL::copy_face_graph(moved, m);
+  const Result r = run(m);
+  expect_counts(r, 12, 24, 16, "two boxes");
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 12u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 24u);
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 16u);
+  invariants::expect_layout_invariants(m, r.graph, r.layout, "two boxes");
+}
+
+TEST(UnusualInput, FaceWithAHole)
+{
+  // a plate with a pocket: the top face has an outer and an inner boundary
+  const cad::Part p = cad::load("small_pocket");
+  const Result r = run(p.mesh);
+  expect_counts(r, 11, 24, 16, "pocket");
+  std::size_t with_hole = 0;
+  for(const auto& region : r.graph.regions) if(region.boundary_cycles.size() == 2) ++with_hole;
+  EXPECT_EQ(with_hole, 1u);
+  EXPECT_EQ(r.layout.cells.size(), 51u);
+  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "pocket");
+}
+
+TEST(UnusualInput, SharpEdgesWithoutFillets)
+{
+  const cad::Part p = cad::load("small_sharp_box");
+  const Result r = run(p.mesh);
+  expect_counts(r, 6, 12, 8, "sharp box");
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 6u);
+  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "sharp box");
+}
+
+TEST(UnusualInput, NoFlatFaceIsOnePatch)
+{
+  // a sphere and a torus are single B-rep faces: one region, one face patch
+  for(const auto& named : {std::make_pair(std::string("sphere"), analytic::Sphere().mesh(20000)),
+                           std::make_pair(std::string("torus"), analytic::Torus().mesh(20000))})
+  {
+    const Result r = run(named.second);
+    expect_counts(r, 1, 0, 0, named.first);
+    EXPECT_EQ(r.layout.cells.size(), 1u) << named.first;
+    invariants::expect_layout_invariants(named.second, r.graph, r.layout, named.first);
+  }
+}
+
+TEST(UnusualInput, FlatEverywhereIsOnePatchInsideItsBorder)
+{
+  // a square of a regular grid, slightly jittered
+  Mesh m;
+  const int n = 40;
+  std::vector<vertex_descriptor> v;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i)
+    {
+      const bool inside = i > 0 && j > 0 && i < n && j < n;
+      v.push_back(m.add_vertex(K::Point_3(i + (inside ? jitter(rng) : 0), j + (inside ? jitter(rng) : 0), 0)));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+    {
+      const auto a = v[j * (n + 1) + i], b = v[j * (n + 1) + i + 1], c = v[(j + 1) * (n + 1) + i + 1], d = v[(j + 1) * (n + 1) + i];
+      m.add_face(a, b, c);
+      m.add_face(a, c, d);
+    }
+  const Result r = run(m);
+  expect_counts(r, 1, 0, 0, "square");
+  EXPECT_EQ(r.layout.cells.size(), 1u);
+  invariants::expect_layout_invariants(m, r.graph, r.layout, "square");
+}
+
+TEST(UnusualInput, VeryCoarseMeshStillGetsAValidLayout)
+{
+  // two triangles across a fillet: too coarse to tell the side faces from the fillets
+  // (the layout merges them), but the layout is valid
+  const cad::Part p = cad::load("coarse_box");
+  const Result r = run(p.mesh);
+  EXPECT_GE(r.graph.regions.size(), 2u);
+  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "coarse box");
+}
+
+TEST(UnusualInput, ThinPlateShortEdges)
+{
+  // side faces three fillet radii high: short vertical feature edges between close nodes
+  const cad::Part p = cad::load("thin_plate");
+  const Result r = run(p.mesh);
+  expect_counts(r, 6, 12, 8, "thin plate");
+  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "thin plate");
+}
+
+TEST(UnusualInput, FeatureEdgesThatAreClosedLoops)
+{
+  // a disc: two rims without nodes. With the default tau the cylinder side (curvature
+  // 1/1.5) counts as curved and joins the flat faces: one loop; with tau above its
+  // curvature it is a face of its own: two loops
+  const cad::Part p = cad::load("small_disc");
+  const Result defaults = run(p.mesh);
+  EXPECT_EQ(defaults.graph.nodes.size(), 0u);
+  ASSERT_GE(defaults.graph.number_of_feature_edges(), 1u);
+  for(const auto& e : defaults.graph.edges) EXPECT_TRUE(e.is_closed());
+  invariants::expect_layout_invariants(p.mesh, defaults.graph, defaults.layout, "disc");
+  const Result r = run(p.mesh, CGAL::parameters::flatness_threshold(1.0));
+  expect_counts(r, 3, 2, 0, "disc, tau 1");
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 3u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 2u);
+  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "disc, tau 1");
+}
+
+TEST(UnusualInput, TwoRegionsSharingSeveralEdges)
+{
+  // A user graph on the box: the front face, and the band over top, back and bottom as
+  // one region: they share two feature edges (front-top and front-bottom), separated by
+  // the left and right faces.
+  const cad::Part p = cad::load("small_box");
+  std::vector<std::size_t> region(p.mesh.number_of_faces());
+  const auto g0 = PL::compute_feature_graph(p.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh)));
+  // the regions by their mean normal
+  std::map<std::size_t, K::Vector_3> normal;
+  for(face_descriptor f : p.mesh.faces())
+  {
+    auto it = normal.emplace(region[f], CGAL::NULL_VECTOR).first; // a default Vector_3 is uninitialised
+    it->second = it->second + CGAL::Polygon_mesh_processing::compute_face_normal(f, p.mesh);
+  }
+  auto region_facing = [&](const K::Vector_3& d) {
+    std::size_t best = 0; double bd = -1e300;
+    for(const auto& rn : normal) { const double c = rn.second * d / std::sqrt(rn.second.squared_length()); if(c > bd) { bd = c; best = rn.first; } }
+    return best;
+  };
+  const std::size_t top = region_facing(K::Vector_3(0, 0, 1)), back = region_facing(K::Vector_3(0, 1, 0)),
+                    bottom = region_facing(K::Vector_3(0, 0, -1));
+  for(std::size_t& r : region) if(r == back || r == bottom) r = top;
+  std::vector<std::size_t> compact(g0.regions.size(), 0);
+  for(std::size_t r = 0, k = 0; r < g0.regions.size(); ++r) if(r != back && r != bottom) compact[r] = k++;
+  for(std::size_t& r : region) r = compact[r];
+  const auto graph = PL::extract_feature_graph(p.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh)));
+  ASSERT_EQ(graph.regions.size(), 4u);
+  std::map<std::pair<std::size_t, std::size_t>, int> edges_between;
+  for(const auto& e : graph.edges) if(!e.is_border()) ++edges_between[std::minmax(e.left_region, e.right_region)];
+  int most = 0;
+  for(const auto& eb : edges_between) most = std::max(most, eb.second);
+  EXPECT_EQ(most, 2); // the front and the band
+  const auto layout = PL::compute_patch_layout(p.mesh, graph);
+  invariants::expect_layout_invariants(p.mesh, graph, layout, "band");
+}
