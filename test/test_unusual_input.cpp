@@ -7,6 +7,7 @@
 #include "layout_invariants.h"
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/label_faces.h>
 #include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -18,6 +19,7 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -299,3 +301,43 @@ TEST(UnusualInput, TwoRegionsSharingSeveralEdges)
   const auto layout = PL::compute_patch_layout(p.mesh, graph);
   invariants::expect_layout_invariants(p.mesh, graph, layout, "band");
 }
+
+// ---- noise: Gaussian vertex noise of 0.5 %, 1 % and 2 % of the fillet radius ----------
+
+struct Noisy_case
+{
+  const char* part;
+  double fillet_radius;
+  std::size_t cells;
+};
+
+class NoisyPart : public ::testing::TestWithParam<std::tuple<Noisy_case, double>> {};
+
+TEST_P(NoisyPart, KeepsTheSameCells)
+{
+  const Noisy_case c = std::get<0>(GetParam());
+  const double sigma = std::get<1>(GetParam()) * c.fillet_radius;
+  const cad::Part p = cad::load(c.part);
+  Mesh m = p.mesh;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0., sigma);
+  for(vertex_descriptor v : m.vertices()) m.point(v) = m.point(v) + K::Vector_3(noise(rng), noise(rng), noise(rng));
+  const Result r = run(m);
+  const Result clean = run(p.mesh);
+  EXPECT_EQ(r.layout.cells.size(), c.cells);
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), clean.cells(PL::Cell_type::FACE_PATCH));
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), clean.cells(PL::Cell_type::FILLET));
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), clean.cells(PL::Cell_type::NODE_PATCH));
+  // every face in one cell, each cell connected (labelling the input faces; at 2 % the
+  // cut leaves a few curve pieces out, see the closing note of issue 8)
+  std::vector<std::size_t> patch(m.number_of_faces());
+  std::vector<PL::Cell_type> type(m.number_of_faces());
+  PL::label_faces_with_patch_layout(m, r.graph, r.layout, boost::make_iterator_property_map(patch.begin(), get(boost::face_index, m)),
+                                    boost::make_iterator_property_map(type.begin(), get(boost::face_index, m)));
+  for(std::size_t x : patch) ASSERT_LT(x, r.layout.cells.size());
+  EXPECT_TRUE(invariants::cells_connected(m, patch));
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, NoisyPart,
+                         ::testing::Combine(::testing::Values(Noisy_case{"small_box", 0.4, 26}, Noisy_case{"small_bracket", 0.25, 38}),
+                                            ::testing::Values(0.005, 0.01, 0.02)));
