@@ -5,3 +5,9 @@ target_link_libraries(patch_layout PRIVATE CGAL::Surface_mesh_patch_layout)
 # The pipeline on a Polyhedron_3: the functions are generic.
 add_executable(patch_layout_on_polyhedron patch_layout_on_polyhedron.cpp)
 target_link_libraries(patch_layout_on_polyhedron PRIVATE CGAL::Surface_mesh_patch_layout)
+
+# Short programs to copy from, one per use.
+foreach(example curvatures_only feature_graph_only layout_from_user_graph)
+  add_executable(${example} Surface_mesh_patch_layout/${example}.cpp)
+  target_link_libraries(${example} PRIVATE CGAL::Surface_mesh_patch_layout)
+endforeach()

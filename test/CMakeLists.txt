@@ -25,4 +25,12 @@ if(SMPL_BUILD_EXAMPLES)
            COMMAND patch_layout_on_polyhedron ${PROJECT_SOURCE_DIR}/data/demo_box.off)
   set_tests_properties(example_patch_layout_on_polyhedron PROPERTIES PASS_REGULAR_EXPRESSION
     "6 regions, 12 edges, 8 nodes.*6 face patches, 12 fillets, 8 node patches")
+  # the short examples, on demo_box (B-rep: 6 planes, 12 fillets, 8 corners; fillet radius 0.3)
+  add_test(NAME example_curvatures_only COMMAND curvatures_only ${PROJECT_SOURCE_DIR}/data/demo_box.off)
+  set_tests_properties(example_curvatures_only PROPERTIES PASS_REGULAR_EXPRESSION "largest \\|k_max\\| of a face: [2-4]\\.")
+  add_test(NAME example_feature_graph_only COMMAND feature_graph_only ${PROJECT_SOURCE_DIR}/data/demo_box.off)
+  set_tests_properties(example_feature_graph_only PROPERTIES PASS_REGULAR_EXPRESSION "^6 regions, 12 feature edges, 8 nodes")
+  add_test(NAME example_layout_from_user_graph COMMAND layout_from_user_graph ${PROJECT_SOURCE_DIR}/data/demo_box.off)
+  set_tests_properties(example_layout_from_user_graph PROPERTIES PASS_REGULAR_EXPRESSION
+    "user graph: 6 regions, 12 edges, 8 nodes.*6 face patches, 12 fillets, 8 node patches.* 0 curve pieces not inserted")
 endif()

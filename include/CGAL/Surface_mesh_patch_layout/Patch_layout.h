@@ -48,6 +48,7 @@ node patches). Curves are polylines of `Face_location`s, on the mesh.
 template <class TriangleMesh, class FT = double>
 struct Patch_layout
 {
+  /// A point of the mesh: a face and barycentric coordinates in it.
   typedef CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT> Face_location;
   /// Stands for no element.
   static constexpr std::size_t none = no_region;
@@ -58,13 +59,13 @@ struct Patch_layout
     std::size_t node = none;   ///< the feature-graph node it belongs to
     std::size_t region = none; ///< the region it lies in
     std::size_t edge = none;   ///< for one half of a split offset node, the edge whose offset curve ends here
-    Face_location location;
+    Face_location location;    ///< where it is
   };
 
   /// A curve of the layout.
   struct Curve
   {
-    Layout_curve_type type = Layout_curve_type::OFFSET;
+    Layout_curve_type type = Layout_curve_type::OFFSET; ///< offset, node or border curve
     std::size_t edge = none;   ///< OFFSET and BORDER: the feature-graph edge; NODE: the edge it crosses (none at a split)
     std::size_t side = 0;      ///< OFFSET: 0 into the left region of the edge, 1 into the right one
     std::size_t region = none; ///< OFFSET: the region it lies in
@@ -72,33 +73,35 @@ struct Patch_layout
     std::size_t start = none;  ///< offset node at its first vertex (none for a closed curve)
     std::size_t end = none;    ///< offset node at its last vertex (none for a closed curve)
     bool closed = false;       ///< a loop; its first vertex is not repeated
-    std::vector<Face_location> locations;
+    std::vector<Face_location> locations; ///< its vertices, on the mesh
     /// OFFSET: the distance function along the feature curve before and after the
     /// convolution (paper §4.2); undefined values are NaN in `raw_distance`.
-    std::vector<double> raw_distance, distance;
+    std::vector<double> raw_distance;
+    std::vector<double> distance; ///< the convolved distance function (see `raw_distance`)
   };
 
   /// A curve traversed forwards or backwards as part of a cell boundary.
   struct Curve_use
   {
-    std::size_t curve;
-    bool reversed;
+    std::size_t curve; ///< index into `curves`
+    bool reversed;     ///< traversed from its last vertex to its first
   };
 
   /// A cell of the layout: its type, what it stands for, and its boundary cycles.
   struct Cell
   {
-    Cell_type type = Cell_type::FACE_PATCH;
+    Cell_type type = Cell_type::FACE_PATCH;        ///< face patch, fillet or node patch
     std::size_t source = none;                      ///< the region, edge or node of the feature graph
     std::vector<std::vector<Curve_use>> boundary;   ///< closed cycles of curves
   };
 
-  std::vector<Offset_node> offset_nodes;
-  std::vector<Curve> curves;
-  std::vector<Cell> cells;
+  std::vector<Offset_node> offset_nodes; ///< the offset nodes
+  std::vector<Curve> curves;             ///< offset, node and border curves
+  std::vector<Cell> cells;               ///< face patches, fillets and node patches
   /// Feature edges that got no fillet, their offset nodes coinciding (very short edges).
   std::vector<std::size_t> edges_not_offset;
 
+  /// The number of cells of type `t`.
   std::size_t number_of_cells(Cell_type t) const
   {
     return std::size_t(std::count_if(cells.begin(), cells.end(), [t](const Cell& c) { return c.type == t; }));

@@ -21,6 +21,7 @@ Programming errors (violated preconditions) are reported by `CGAL_precondition` 
 class Invalid_input : public std::invalid_argument
 {
 public:
+  /// An exception with the message `what`.
   explicit Invalid_input(const std::string& what) : std::invalid_argument(what) {}
 };
 

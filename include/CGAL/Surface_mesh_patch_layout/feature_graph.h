@@ -50,10 +50,10 @@ template <class TriangleMesh>
 class Feature_graph
 {
 public:
-  typedef boost::graph_traits<TriangleMesh> Graph_traits;
-  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
-  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
-  typedef typename Graph_traits::face_descriptor face_descriptor;
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;                   ///< graph traits of the mesh
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;       ///< vertex of the mesh
+  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;   ///< halfedge of the mesh
+  typedef typename Graph_traits::face_descriptor face_descriptor;           ///< face of the mesh
 
   /// Stands for no node, no region.
   static constexpr std::size_t none = no_region;
@@ -73,19 +73,19 @@ public:
     /// The chain, in order; `face(h)` is in `left_region` for each halfedge `h`, and
     /// `face(opposite(h))` in `right_region` (the null face for a border edge).
     std::vector<halfedge_descriptor> halfedges;
-    std::size_t left_region = none;
+    std::size_t left_region = none;     ///< the region on the left of the chain
     std::size_t right_region = none;    ///< `none` for a border edge
     std::size_t source_node = none;     ///< node at the source of the first halfedge, `none` if closed
     std::size_t target_node = none;     ///< node at the target of the last halfedge, `none` if closed
 
-    bool is_closed() const { return source_node == none; }
-    bool is_border() const { return right_region == none; }
+    bool is_closed() const { return source_node == none; } ///< a loop without nodes
+    bool is_border() const { return right_region == none; } ///< on the mesh border
   };
 
   /// An edge as part of a region's boundary cycle.
   struct Edge_use
   {
-    std::size_t edge;
+    std::size_t edge; ///< index into `edges`
     bool reversed; ///< traversed against the orientation of `Edge::halfedges` (the region is on its right)
   };
 
@@ -97,9 +97,9 @@ public:
     std::vector<std::vector<Edge_use>> boundary_cycles;   ///< with the region on their left
   };
 
-  std::vector<Node> nodes;
-  std::vector<Edge> edges;
-  std::vector<Region> regions;
+  std::vector<Node> nodes;     ///< the nodes
+  std::vector<Edge> edges;     ///< the feature edges, border edges included
+  std::vector<Region> regions; ///< the regions, indexed by the labels of the region map
 
   /// The flatness threshold `tau` the regions were made with (0 if the partition was given).
   double flatness_threshold = 0;

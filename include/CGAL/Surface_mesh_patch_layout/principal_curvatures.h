@@ -44,8 +44,8 @@ each defined up to sign.
 template <class GeomTraits>
 struct Principal_curvatures
 {
-  typedef typename GeomTraits::FT FT;
-  typedef typename GeomTraits::Vector_3 Vector_3;
+  typedef typename GeomTraits::FT FT;             ///< number type
+  typedef typename GeomTraits::Vector_3 Vector_3; ///< vector type
 
   FT k_max = FT(0);                   ///< curvature of largest magnitude
   FT k_min = FT(0);                   ///< curvature of smallest magnitude
@@ -198,7 +198,7 @@ it costs `O(n)` passes over the edges, far less than gathering a ball per vertex
   \cgalParamNBegin{geom_traits}
     \cgalParamDescription{an instance of a geometric traits class}
     \cgalParamType{a model of `Kernel`}
-    \cgalParamDefault{a \cgal Kernel deduced from the point type}
+    \cgalParamDefault{a CGAL kernel deduced from the point type}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_index_map, edge_index_map, face_index_map}
     \cgalParamDescription{index maps of the mesh elements}

@@ -43,7 +43,7 @@ that every vertex lies exactly on the mesh. Its edges are straight segments betw
 template <class TriangleMesh, class FT = double>
 struct Feature_curve
 {
-  typedef CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT> Face_location;
+  typedef CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT> Face_location; ///< a face and barycentric coordinates
 
   std::size_t edge = 0;                  ///< the feature-graph edge it smooths
   bool closed = false;                   ///< a loop: the last vertex connects to the first (not repeated)
