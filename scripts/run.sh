@@ -3,6 +3,7 @@
 # configures and builds in Release, then
 #   scripts/run.sh demo   runs the patch_layout tool on the part shipped in data/
 #   scripts/run.sh test   runs the whole test suite through ctest
+#   scripts/run.sh sanitize  builds the tests and the tool with ASan + UBSan (build-sanitize/) and runs them
 # Idempotent: packages already installed and an up-to-date build are not redone.
 set -euo pipefail
 
@@ -40,8 +41,16 @@ case "$mode" in
     cmake --build "$build" -j "$jobs"
     ctest --test-dir "$build" --output-on-failure -j "$jobs"
     ;;
+  sanitize)
+    san="${SMPL_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+    cmake -S "$root" -B "$san" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMPL_SANITIZE=ON -DSMPL_BUILD_BENCHMARKS=OFF \
+      > "$san.configure.log" 2>&1 || { cat "$san.configure.log"; exit 1; }
+    cmake --build "$san" -j "$jobs"
+    ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir "$san" --output-on-failure -j "$jobs"
+    ;;
   *)
-    echo "usage: scripts/run.sh [demo|test]" >&2
+    echo "usage: scripts/run.sh [demo|test|sanitize]" >&2
     exit 2
     ;;
 esac

@@ -19,8 +19,12 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -68,6 +72,82 @@ inline bool zero_area(const Mesh& m, Mesh::Face_index f)
   return !(CGAL::cross_product(b - a, c - a).squared_length() > 1e-20 * longest * longest);
 }
 
+// Reads an ASCII OFF file ("OFF" header, no colours needed) into a polygon soup, checking
+// every count and index against what the file holds, so that a corrupt header cannot
+// make it allocate or loop beyond the file's size. Returns false if `text` is not plain
+// OFF (other formats and OFF variants go to CGAL's readers); throws Input_error if it is
+// OFF but malformed.
+inline bool read_plain_off(const std::string& text, const std::string& path, std::vector<K::Point_3>& points,
+                           std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::size_t pos = 0;
+  // the next line that is not empty or a comment, split at white space
+  auto next_line = [&](std::vector<const char*>& tokens, std::string& line) {
+    while(pos < text.size())
+    {
+      const std::size_t end = std::min(text.find('\n', pos), text.size());
+      line.assign(text, pos, end - pos);
+      pos = end + 1;
+      const std::size_t hash = line.find('#');
+      if(hash != std::string::npos) line.resize(hash);
+      tokens.clear();
+      for(std::size_t i = 0; i < line.size(); ++i)
+      {
+        if(std::isspace(static_cast<unsigned char>(line[i]))) { line[i] = '\0'; continue; }
+        if(i == 0 || line[i - 1] == '\0') tokens.push_back(line.c_str() + i);
+      }
+      if(!tokens.empty()) return true;
+    }
+    return false;
+  };
+  auto bad = [&](const std::string& what) { return Input_error("'" + path + "' is not a valid OFF file: " + what); };
+  auto to_count = [&](const char* t, std::size_t limit, const char* what) {
+    char* end = nullptr;
+    const long long v = std::strtoll(t, &end, 10);
+    if(end == t || *end != '\0' || v < 0 || std::size_t(v) > limit) throw bad(std::string("bad ") + what + " '" + t + "'");
+    return std::size_t(v);
+  };
+  std::vector<const char*> tokens;
+  std::string line;
+  if(!next_line(tokens, line) || std::string(tokens[0]) != "OFF") return false;
+  // the counts may follow on the header line or on the next one
+  std::vector<const char*> counts(tokens.begin() + 1, tokens.end());
+  std::string count_line;
+  if(counts.empty())
+  {
+    if(!next_line(tokens, count_line)) throw bad("no vertex and face counts");
+    counts = tokens;
+  }
+  if(counts.size() < 2) throw bad("no vertex and face counts");
+  const std::size_t limit = text.size() / 2 + 1; // a vertex or a face takes at least two bytes
+  const std::size_t nv = to_count(counts[0], limit, "vertex count"), nf = to_count(counts[1], limit, "face count");
+  points.clear();
+  polygons.clear();
+  points.reserve(nv);
+  for(std::size_t i = 0; i < nv; ++i)
+  {
+    if(!next_line(tokens, line) || tokens.size() < 3) throw bad("vertex " + std::to_string(i) + " is missing or has fewer than 3 coordinates");
+    double c[3];
+    for(int k = 0; k < 3; ++k)
+    {
+      char* end = nullptr;
+      c[k] = std::strtod(tokens[k], &end);
+      if(end == tokens[k] || *end != '\0') throw bad("vertex " + std::to_string(i) + " has a coordinate that is not a number");
+    }
+    points.emplace_back(c[0], c[1], c[2]);
+  }
+  polygons.reserve(nf);
+  for(std::size_t i = 0; i < nf; ++i)
+  {
+    if(!next_line(tokens, line)) throw bad("face " + std::to_string(i) + " is missing");
+    const std::size_t n = to_count(tokens[0], tokens.size() - 1, "number of face corners");
+    std::vector<std::size_t> polygon(n);
+    for(std::size_t k = 0; k < n; ++k) polygon[k] = to_count(tokens[k + 1], nv == 0 ? 0 : nv - 1, "vertex index");
+    polygons.push_back(std::move(polygon));
+  }
+  return true;
+}
+
 inline Input_mesh read_input(const std::string& path)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
@@ -77,8 +157,16 @@ inline Input_mesh read_input(const std::string& path)
   std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool read = false;
-  try { read = CGAL::IO::read_polygon_soup(path, points, polygons); }
-  catch(const std::exception&) { read = false; }
+  {
+    std::ifstream is(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+    read = is.good() || is.eof() ? read_plain_off(text, path, points, polygons) : false;
+  }
+  if(!read)
+  {
+    try { read = CGAL::IO::read_polygon_soup(path, points, polygons); }
+    catch(const std::exception&) { read = false; } // e.g. std::bad_alloc for a corrupt count
+  }
   if(!read)
     throw Input_error("cannot read '" + path + "' as a polygon mesh (OFF, OBJ, PLY or STL)");
   if(polygons.empty())
