@@ -81,6 +81,7 @@ inline bool read_plain_off(const std::string& text, const std::string& path, std
                            std::vector<std::vector<std::size_t>>& polygons)
 {
   std::size_t pos = 0;
+  auto bad = [&](const std::string& what) { return Input_error("'" + path + "' is not a valid OFF file: " + what); };
   // the next line that is not empty or a comment, split at white space
   auto next_line = [&](std::vector<const char*>& tokens, std::string& line) {
     while(pos < text.size())
@@ -100,7 +101,6 @@ inline bool read_plain_off(const std::string& text, const std::string& path, std
     }
     return false;
   };
-  auto bad = [&](const std::string& what) { return Input_error("'" + path + "' is not a valid OFF file: " + what); };
   auto to_count = [&](const char* t, std::size_t limit, const char* what) {
     char* end = nullptr;
     const long long v = std::strtoll(t, &end, 10);
@@ -109,7 +109,15 @@ inline bool read_plain_off(const std::string& text, const std::string& path, std
   };
   std::vector<const char*> tokens;
   std::string line;
-  if(!next_line(tokens, line) || std::string(tokens[0]) != "OFF") return false;
+  if(!next_line(tokens, line)) return false;
+  // OFF, and its variants with colours, normals or texture coordinates after each
+  // vertex's coordinates (COFF, NOFF, STOFF, CNOFF, ...): only the coordinates are read
+  const std::string header = tokens[0];
+  const bool off = header.size() >= 3 && header.compare(header.size() - 3, 3, "OFF") == 0 &&
+                   header.find_first_of("4n") == std::string::npos;
+  if(!off) return false;
+  for(const char* t : tokens)
+    if(std::string(t) == "BINARY") throw bad("binary OFF is not read, convert it to ASCII");
   // the counts may follow on the header line or on the next one
   std::vector<const char*> counts(tokens.begin() + 1, tokens.end());
   std::string count_line;
@@ -162,6 +170,10 @@ inline Input_mesh read_input(const std::string& path)
     const std::string text((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
     read = is.good() || is.eof() ? read_plain_off(text, path, points, polygons) : false;
   }
+  // any other .off file is not OFF: CGAL's OFF scanner is not given corrupt headers
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if(!read && (extension == ".off" || extension == ".OFF"))
+    throw Input_error("cannot read '" + path + "' as a polygon mesh: it does not start with an OFF header");
   if(!read)
   {
     try { read = CGAL::IO::read_polygon_soup(path, points, polygons); }
