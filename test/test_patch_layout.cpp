@@ -297,3 +297,25 @@ TEST(PatchLayout, OffsetNodesSplitWhereFeatureEdgesRunStraightOn)
   EXPECT_EQ(split_curves, 2u);
   EXPECT_EQ(L.number_of_cells(PL::Cell_type::NODE_PATCH), p.count(cad::NODE_BLEND));
 }
+
+TEST(PatchLayout, ParallelRayShootingEqualsSequential)
+{
+  // the offset curves (ray shooting) run in parallel with Parallel_tag: same layout
+  const cad::Part p = cad::load("small_bracket");
+  std::vector<std::size_t> region(p.mesh.number_of_faces());
+  const auto graph = PL::compute_feature_graph(p.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh)));
+  const auto curves = PL::smooth_feature_curves(p.mesh, graph);
+  const auto seq = PL::compute_patch_layout(p.mesh, graph, curves);
+  const auto par = PL::compute_patch_layout(p.mesh, graph, curves, CGAL::parameters::concurrency_tag(CGAL::Parallel_tag()));
+  ASSERT_EQ(par.curves.size(), seq.curves.size());
+  ASSERT_EQ(par.cells.size(), seq.cells.size());
+  for(std::size_t i = 0; i < par.curves.size(); ++i)
+  {
+    ASSERT_EQ(par.curves[i].locations.size(), seq.curves[i].locations.size()) << "curve " << i;
+    for(std::size_t k = 0; k < par.curves[i].locations.size(); ++k)
+    {
+      EXPECT_EQ(par.curves[i].locations[k].first, seq.curves[i].locations[k].first);
+      EXPECT_EQ(par.curves[i].locations[k].second, seq.curves[i].locations[k].second);
+    }
+  }
+}
