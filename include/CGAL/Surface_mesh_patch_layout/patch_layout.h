@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -29,6 +30,44 @@ namespace Surface_mesh_patch_layout {
 namespace internal {
 template <class T> struct is_vector : std::false_type {};
 template <class T, class A> struct is_vector<std::vector<T, A>> : std::true_type {};
+} // namespace internal
+
+namespace internal {
+
+// compute_patch_layout(), with the projection of the caller if it gives one
+template <class TriangleMesh, class FT, class NamedParameters>
+Patch_layout<TriangleMesh, FT> compute_patch_layout_impl(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                                                         const std::vector<Feature_curve<TriangleMesh, FT>>& feature_curves,
+                                                         const NamedParameters& np,
+                                                         const Projection_for<TriangleMesh, NamedParameters>* shared_projection)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  if(feature_curves.size() != graph.edges.size())
+    throw Invalid_input("compute_patch_layout: one feature curve per edge of the graph is needed");
+  const double support = choose_parameter(get_parameter(np, internal_np::convolution_support), 0.5);
+  const double split_angle = choose_parameter(get_parameter(np, internal_np::node_split_angle), 120.);
+  if(!(support > 0) || !(support <= 1))
+    throw Invalid_input("compute_patch_layout: convolution_support must be in (0, 1]");
+  if(!(split_angle > 0) || !(split_angle <= 180))
+    throw Invalid_input("compute_patch_layout: node_split_angle must be in (0, 180] degrees");
+
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  typedef Layout_builder<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>,
+                                   std::decay_t<decltype(fim)>, GT, FT> Builder;
+  std::optional<Projection_for<TriangleMesh, NamedParameters>> own_projection;
+  const auto& projection = shared_projection ? *shared_projection : own_projection.emplace(tm, vpm);
+  Builder builder(tm, vpm, vim, fim, graph, feature_curves, face_curvatures_of(tm, np), support,
+                  split_angle * M_PI / 180, projection);
+  return builder.template build<Concurrency_tag>();
+}
+
 } // namespace internal
 
 /*!
@@ -105,29 +144,8 @@ Patch_layout<TriangleMesh, FT> compute_patch_layout(const TriangleMesh& tm, cons
                                                     const std::vector<Feature_curve<TriangleMesh, FT>>& feature_curves,
                                                     const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
-  if(feature_curves.size() != graph.edges.size())
-    throw Invalid_input("compute_patch_layout: one feature curve per edge of the graph is needed");
-  const double support = choose_parameter(get_parameter(np, internal_np::convolution_support), 0.5);
-  const double split_angle = choose_parameter(get_parameter(np, internal_np::node_split_angle), 120.);
-  if(!(support > 0) || !(support <= 1))
-    throw Invalid_input("compute_patch_layout: convolution_support must be in (0, 1]");
-  if(!(split_angle > 0) || !(split_angle <= 180))
-    throw Invalid_input("compute_patch_layout: node_split_angle must be in (0, 180] degrees");
-
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  typedef internal::Layout_builder<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>,
-                                   std::decay_t<decltype(fim)>, GT, FT> Builder;
-  Builder builder(tm, vpm, vim, fim, graph, feature_curves, internal::face_curvatures_of(tm, np), support,
-                  split_angle * M_PI / 180);
-  return builder.template build<Concurrency_tag>();
+  return internal::compute_patch_layout_impl(tm, graph, feature_curves, np,
+                                             static_cast<const internal::Projection_for<TriangleMesh, NamedParameters>*>(nullptr));
 }
 
 /*!
@@ -148,8 +166,13 @@ compute_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& 
 {
   using parameters::is_default_parameter;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  // one closest-point structure (an AABB tree) for both stages
+  const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, tm));
+  const internal::Projection_for<TriangleMesh, NamedParameters> projection(tm, vpm);
   if constexpr(!is_default_parameter<NamedParameters, internal_np::face_curvature_map_t>::value)
-    return compute_patch_layout(tm, graph, smooth_feature_curves(tm, graph, np), np);
+    return internal::compute_patch_layout_impl(tm, graph, internal::smooth_feature_curves_impl(tm, graph, np, &projection), np,
+                                               &projection);
   else
   {
     const auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -157,7 +180,12 @@ compute_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& 
     const auto fcm = boost::make_iterator_property_map(curvature.begin(), fim);
     estimate_face_principal_curvatures(tm, fcm, np);
     const auto np_with_curvatures = np.face_curvature_map(fcm);
-    return compute_patch_layout(tm, graph, smooth_feature_curves(tm, graph, np_with_curvatures), np_with_curvatures);
+    typedef std::decay_t<decltype(np_with_curvatures)> NP2;
+    static_assert(std::is_same<internal::Projection_for<TriangleMesh, NP2>, internal::Projection_for<TriangleMesh, NamedParameters>>::value,
+                  "adding the face curvatures does not change the vertex point map or the traits");
+    const internal::Projection_for<TriangleMesh, NP2>* shared = &projection;
+    return internal::compute_patch_layout_impl(tm, graph, internal::smooth_feature_curves_impl(tm, graph, np_with_curvatures, shared),
+                                               np_with_curvatures, shared);
   }
 }
 

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -382,6 +383,64 @@ edge_based_feature_curve(const TriangleMesh& tm, const Feature_graph<TriangleMes
   return c;
 }
 
+namespace internal {
+
+// The closest-point search on `tm` that the smoothing and the layout use: one AABB tree,
+// built once when both run (see compute_patch_layout(tm, graph, np)).
+template <class TriangleMesh, class NamedParameters>
+using Projection_for = Surface_projection<TriangleMesh, typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type,
+                                          typename GetGeomTraits<TriangleMesh, NamedParameters>::type>;
+
+// smooth_feature_curves(), with the projection of the caller if it gives one
+template <class TriangleMesh, class NamedParameters>
+std::vector<Feature_curve<TriangleMesh, typename GetGeomTraits<TriangleMesh, NamedParameters>::type::FT>>
+smooth_feature_curves_impl(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph, const NamedParameters& np,
+                           const Projection_for<TriangleMesh, NamedParameters>* shared_projection)
+{
+  typedef Projection_for<TriangleMesh, NamedParameters> Projection;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  typedef typename GT::FT FT;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const std::size_t steps = choose_parameter(get_parameter(np, internal_np::number_of_smoothing_steps), 200);
+  const double step_size = choose_parameter(get_parameter(np, internal_np::smoothing_step_size), 0.2);
+  if(!(step_size > 0) || !std::isfinite(step_size))
+    throw Invalid_input("smooth_feature_curves: smoothing_step_size must be positive");
+
+  std::vector<Feature_curve<TriangleMesh, FT>> curves(graph.edges.size());
+  if(graph.edges.empty()) return curves;
+
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  typedef Principal_direction_field<TriangleMesh, std::decay_t<decltype(vim)>> Field;
+  const Field field(tm, vpm, vim, fim, face_curvatures_of(tm, np));
+  std::optional<Projection> own_projection;
+  const Projection& projection = shared_projection ? *shared_projection : own_projection.emplace(tm, vpm);
+
+  parallel_for<Concurrency_tag>(graph.edges.size(), [&](std::size_t e) {
+    Feature_curve<TriangleMesh, FT>& curve = curves[e];
+    curve = edge_based_feature_curve(tm, graph, e, np);
+    // spacing: the mean length of the mesh edges of the chain
+    double spacing = 0;
+    for(halfedge_descriptor h : graph.edges[e].halfedges)
+      spacing += distance(Vec3::from(get(vpm, source(h, tm))), Vec3::from(get(vpm, target(h, tm))));
+    spacing /= double(graph.edges[e].halfedges.size());
+    const Curve_smoother<Projection, Field> smoother(projection, field, curve.closed, spacing);
+    curve.energy.push_back(smoother.energy(curve.locations, smoother.points(curve.locations)));
+    if(graph.edges[e].is_border()) return;
+    smoother.smooth(curve.locations, steps, step_size * spacing, curve.energy);
+  });
+  return curves;
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgSurfaceMeshPatchLayoutRef
 
@@ -455,45 +514,7 @@ std::vector<Feature_curve<TriangleMesh, typename GetGeomTraits<TriangleMesh, Nam
 smooth_feature_curves(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
                       const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
-  typedef typename GT::FT FT;
-  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
-
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
-  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const std::size_t steps = choose_parameter(get_parameter(np, internal_np::number_of_smoothing_steps), 200);
-  const double step_size = choose_parameter(get_parameter(np, internal_np::smoothing_step_size), 0.2);
-  if(!(step_size > 0) || !std::isfinite(step_size))
-    throw Invalid_input("smooth_feature_curves: smoothing_step_size must be positive");
-
-  std::vector<Feature_curve<TriangleMesh, FT>> curves(graph.edges.size());
-  if(graph.edges.empty()) return curves;
-
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  typedef internal::Principal_direction_field<TriangleMesh, std::decay_t<decltype(vim)>> Field;
-  const Field field(tm, vpm, vim, fim, internal::face_curvatures_of(tm, np));
-  typedef internal::Surface_projection<TriangleMesh, std::decay_t<decltype(vpm)>, GT> Projection;
-  const Projection projection(tm, vpm);
-
-  internal::parallel_for<Concurrency_tag>(graph.edges.size(), [&](std::size_t e) {
-    Feature_curve<TriangleMesh, FT>& curve = curves[e];
-    curve = edge_based_feature_curve(tm, graph, e, np);
-    // spacing: the mean length of the mesh edges of the chain
-    double spacing = 0;
-    for(halfedge_descriptor h : graph.edges[e].halfedges)
-      spacing += internal::distance(internal::Vec3::from(get(vpm, source(h, tm))), internal::Vec3::from(get(vpm, target(h, tm))));
-    spacing /= double(graph.edges[e].halfedges.size());
-    const internal::Curve_smoother<Projection, Field> smoother(projection, field, curve.closed, spacing);
-    curve.energy.push_back(smoother.energy(curve.locations, smoother.points(curve.locations)));
-    if(graph.edges[e].is_border()) return;
-    smoother.smooth(curve.locations, steps, step_size * spacing, curve.energy);
-  });
-  return curves;
+  return internal::smooth_feature_curves_impl(tm, graph, np, static_cast<const internal::Projection_for<TriangleMesh, NamedParameters>*>(nullptr));
 }
 
 } // namespace Surface_mesh_patch_layout

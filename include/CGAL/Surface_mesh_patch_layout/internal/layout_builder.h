@@ -81,9 +81,9 @@ public:
 
   Layout_builder(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim, const Graph& graph,
                  const std::vector<Curve_in>& feature_curves, const std::vector<Principal_frame>& face_curvature,
-                 double support, double split_angle)
+                 double support, double split_angle, const Surface_projection<TriangleMesh, VertexPointMap, GT>& projection)
     : tm_(tm), vpm_(vpm), vim_(vim), fim_(fim), graph_(graph), feature_curves_(feature_curves),
-      support_(support), split_angle_(split_angle), projection_(tm, vpm), walker_(tm, vpm), cutter_(tm, vpm)
+      support_(support), split_angle_(split_angle), projection_(projection), walker_(tm, vpm), cutter_(tm, vpm)
   {
     // |k_max| per vertex (area-weighted mean of its faces), interpolated inside faces
     vertex_k_.assign(num_vertices(tm), 0.);
@@ -1020,7 +1020,7 @@ private:
   const Graph& graph_;
   const std::vector<Curve_in>& feature_curves_;
   double support_, split_angle_;
-  Surface_projection<TriangleMesh, VertexPointMap, GT> projection_;
+  const Surface_projection<TriangleMesh, VertexPointMap, GT>& projection_; // closest points, shared with the smoothing
   Straightest_geodesic<TriangleMesh, VertexPointMap, FT> walker_;
   Plane_cut<TriangleMesh, VertexPointMap, FT> cutter_;
 
