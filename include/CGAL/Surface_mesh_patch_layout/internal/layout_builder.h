@@ -367,14 +367,7 @@ private:
     {
       const std::size_t n = entry.first.first, r = entry.first.second;
       if(is_split(n, r)) continue;
-      std::vector<std::pair<std::size_t, std::size_t>> bounding; // (edge, side)
-      for(std::size_t e : graph_.nodes[n].edges)
-      {
-        const auto& edge = graph_.edges[e];
-        if(edge.is_border() || edge.is_closed()) continue;
-        if(edge.left_region == r) bounding.emplace_back(e, 0);
-        else if(edge.right_region == r) bounding.emplace_back(e, 1);
-      }
+      const auto bounding = bounding_edges(n, r); // (edge, side)
       if(bounding.size() != 2 || bounding[0].first == bounding[1].first) continue;
       // only at a convex corner: at a reflex one the flat part ends in an arc around the
       // node blend, which the nearest flat vertex already lies on
@@ -932,7 +925,7 @@ private:
     // at a split offset node, its two halves joined
     for(const auto& s : split_nodes_)
       if(s.second.size() == 2) add_node_curve(s.first.first, none, s.second[0], s.second[1]);
-    // at a reflex corner, the arc between its ends
+    // at a rounded corner (reflex, or convex with a large arc), the arc between its ends
     for(const Corner_curve& corner : corner_curves_)
     {
       typename Layout::Curve c;
