@@ -10,6 +10,7 @@ For each part writes NAME.off and NAME.gt (one line per OFF face: '<B-rep surfac
 
 Usage: /usr/bin/python3 scripts/make_parts.py OUTDIR [NAME ...]
 Needs Debian's gmsh and python3-gmsh."""
+import math
 import os
 import random
 import sys
@@ -108,6 +109,27 @@ def disc_part(radius):
     return build
 
 
+def hip_roof_part(width, depth, eave, pitch_deg, radius):
+    """A block under a hip roof whose ridge (width - depth long) is shorter than the
+    fillets: the two nodes at its ends are so close that their offset nodes meet, and at
+    each eave corner four faces meet at one vertex (two nodes joined by a tiny edge)."""
+    def build():
+        occ = gmsh.model.occ
+        body = occ.addBox(0, 0, 0, width, depth, eave + max(width, depth))
+        pitch = math.radians(pitch_deg)
+        cutters = []
+        # each cutter: the half-space above one roof plane, turned about its eave line
+        for x, y, ax, ay, angle in [(0, 0, 1, 0, pitch), (0, depth, 1, 0, -pitch),
+                                    (0, 0, 0, 1, -pitch), (width, 0, 0, 1, pitch)]:
+            c = occ.addBox(-20, -20, eave, 40, 40, 40)
+            occ.rotate([(3, c)], x, y, eave, ax, ay, 0, angle)
+            cutters.append((3, c))
+        cut, _ = occ.cut([(3, body)], cutters)
+        occ.synchronize()
+        fillet_every_edge(cut[0][1], radius)
+    return build
+
+
 # name: (builder, mesh size, options); the ratio of fillet radius to mesh size is that of
 # the development parts (4 to 6), the parts are small enough to keep the files small.
 # Options: noise (Gaussian sigma on the vertices), open_bottom (remove the plane at the
@@ -127,6 +149,7 @@ PARTS = {
     "coarse_box": (box_part(4, 3, 2, 0.4), 0.3, {}),
     "thin_plate": (box_part(4, 3, 0.7, 0.2), 0.045, {}),
     "small_disc": (disc_part(0.15), 0.05, {}),
+    "small_hip_roof": (hip_roof_part(3.2, 3.0, 1.0, 35, 0.3), 0.075, {}),
 }
 
 

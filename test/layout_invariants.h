@@ -3,7 +3,8 @@
 //
 // What every patch layout must satisfy, whatever the input: cut along the layout, every
 // face is in exactly one cell, every cell is one connected set of faces and no cell is
-// empty, every curve was inserted, and open curves end at offset nodes.
+// empty, every curve was inserted, open curves end at offset nodes, and curves touch
+// each other only at offset nodes.
 
 #ifndef SMPL_TEST_LAYOUT_INVARIANTS_H
 #define SMPL_TEST_LAYOUT_INVARIANTS_H
@@ -15,6 +16,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/squared_distance_3.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <gtest/gtest.h>
@@ -55,6 +57,51 @@ inline bool cells_connected(const Mesh& m, const std::vector<std::size_t>& patch
   return true;
 }
 
+// The first pair of curves of `layout` that touch (come within a hundredth of an edge
+// length) away from the offset nodes, as "i and j", or "" if none: crossing curves, or a
+// curve running into another one, make cells that no cycle of curves bounds.
+template <class Layout>
+std::string curves_touching_away_from_offset_nodes(const Mesh& input, const Layout& layout)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  double h = 0;
+  for(auto e : input.edges()) h += std::sqrt(CGAL::to_double(PMP::edge_length(e, input)));
+  h /= double(input.number_of_edges());
+  const double touch = 1e-2 * h, near_node = 0.5 * h;
+  std::vector<K::Point_3> nodes;
+  for(const auto& o : layout.offset_nodes) nodes.push_back(PMP::construct_point(o.location, input));
+  std::vector<std::vector<K::Segment_3>> segments(layout.curves.size());
+  std::vector<CGAL::Bbox_3> boxes(layout.curves.size());
+  for(std::size_t i = 0; i < layout.curves.size(); ++i)
+  {
+    const auto& c = layout.curves[i];
+    std::vector<K::Point_3> p;
+    for(const auto& l : c.locations) p.push_back(PMP::construct_point(l, input));
+    if(c.closed && p.size() > 2) p.push_back(p.front());
+    for(std::size_t k = 0; k + 1 < p.size(); ++k)
+      if(p[k] != p[k + 1]) { segments[i].emplace_back(p[k], p[k + 1]); boxes[i] += segments[i].back().bbox(); }
+  }
+  auto near_offset_node = [&](const K::Segment_3& a, const K::Segment_3& b) {
+    for(const K::Point_3& q : nodes)
+      if(CGAL::squared_distance(q, a) < near_node * near_node && CGAL::squared_distance(q, b) < near_node * near_node) return true;
+    return false;
+  };
+  auto grown = [&](CGAL::Bbox_3 b) { return CGAL::Bbox_3(b.xmin() - touch, b.ymin() - touch, b.zmin() - touch, b.xmax() + touch, b.ymax() + touch, b.zmax() + touch); };
+  for(std::size_t i = 0; i < segments.size(); ++i)
+    for(std::size_t j = i + 1; j < segments.size(); ++j)
+    {
+      if(!CGAL::do_overlap(grown(boxes[i]), boxes[j])) continue;
+      for(const K::Segment_3& a : segments[i])
+      {
+        const CGAL::Bbox_3 ba = grown(a.bbox());
+        for(const K::Segment_3& b : segments[j])
+          if(CGAL::do_overlap(ba, b.bbox()) && CGAL::squared_distance(a, b) < touch * touch && !near_offset_node(a, b))
+            return std::to_string(i) + " and " + std::to_string(j);
+      }
+    }
+  return "";
+}
+
 // Checks the invariants (gtest failures, `what` names the case) on a copy of `input`.
 inline void expect_layout_invariants(const Mesh& input, const CGAL::Surface_mesh_patch_layout::Feature_graph<Mesh>& graph,
                                      const CGAL::Surface_mesh_patch_layout::Patch_layout<Mesh, K::FT>& layout,
@@ -78,6 +125,7 @@ inline void expect_layout_invariants(const Mesh& input, const CGAL::Surface_mesh
     EXPECT_LT(std::sqrt(CGAL::squared_distance(p(c.locations.back()), p(layout.offset_nodes[c.end].location))), 1e-9 * diagonal)
       << what << ": curve " << i;
   }
+  EXPECT_EQ(curves_touching_away_from_offset_nodes(input, layout), "") << what << ": curves that touch away from offset nodes";
   // cut: every face in one cell, cells connected and none empty, every curve inserted
   Mesh m = input;
   auto patch = m.add_property_map<face_descriptor, std::size_t>("f:patch").first;

@@ -3,6 +3,7 @@
 // has where the geometry defines one.
 
 #include "analytic_surfaces.h"
+#include "brep_scoring.h"
 #include "cad_parts.h"
 #include "layout_invariants.h"
 
@@ -18,7 +19,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <random>
+#include <set>
 #include <tuple>
 #include <string>
 #include <vector>
@@ -177,6 +180,51 @@ TEST(UnusualInput, FaceWithAHole)
   EXPECT_EQ(with_hole, 1u);
   EXPECT_EQ(r.layout.cells.size(), 51u);
   invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "pocket");
+}
+
+TEST(UnusualInput, NodesWhoseOffsetNodesCoincide)
+{
+  // A hip roof: its ridge is shorter than the fillets (the offsets of the two nodes at its
+  // ends would pass each other), and at each eave corner four faces meet at one vertex,
+  // two nodes joined by a tiny edge, whose offset nodes in the faces they share coincide.
+  const cad::Part p = cad::load("small_hip_roof");
+  const Result r = run(p.mesh);
+  EXPECT_EQ(r.graph.regions.size(), 9u);
+  std::map<std::size_t, std::set<std::size_t>> nodes_around;
+  for(const auto& c : r.layout.curves)
+    if(c.type == PL::Layout_curve_type::NODE) { nodes_around[c.start].insert(c.node); nodes_around[c.end].insert(c.node); }
+  std::size_t shared = 0;
+  for(const auto& o : nodes_around) if(o.second.size() > 1) ++shared;
+  EXPECT_GE(shared, 4u) << "offset nodes shared by the node curves of two nodes";
+  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "hip roof");
+  // against the B-rep: the type of nearly all of the surface, and one face patch per plane
+  std::vector<std::size_t> patch(p.mesh.number_of_faces()), source(p.mesh.number_of_faces());
+  std::vector<PL::Cell_type> type(p.mesh.number_of_faces());
+  PL::label_faces_with_patch_layout(p.mesh, r.graph, r.layout, boost::make_iterator_property_map(patch.begin(), get(boost::face_index, p.mesh)),
+                                    boost::make_iterator_property_map(type.begin(), get(boost::face_index, p.mesh)));
+  std::iota(source.begin(), source.end(), std::size_t(0));
+  std::vector<int> t(type.size());
+  for(std::size_t i = 0; i < type.size(); ++i) t[i] = int(type[i]);
+  EXPECT_GE(scoring::score_partition(p.mesh, p.mesh, source, p.surface, p.brep_class, patch, &t).type_share, 0.95);
+  std::map<int, double> plane_area;
+  std::map<std::size_t, double> patch_area;
+  std::map<std::pair<int, std::size_t>, double> both;
+  for(face_descriptor f : p.mesh.faces())
+  {
+    const double a = CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, p.mesh));
+    patch_area[patch[f]] += a;
+    if(p.brep_class[f] != cad::PLANE) continue;
+    plane_area[p.surface[f]] += a;
+    both[std::make_pair(p.surface[f], patch[f])] += a;
+  }
+  for(const auto& plane : plane_area)
+  {
+    double best = 0;
+    for(const auto& b : both)
+      if(b.first.first == plane.first)
+        best = std::max(best, b.second / (plane.second + patch_area[b.first.second] - b.second));
+    EXPECT_GT(best, 0.8) << "B-rep plane " << plane.first;
+  }
 }
 
 TEST(UnusualInput, SharpEdgesWithoutFillets)

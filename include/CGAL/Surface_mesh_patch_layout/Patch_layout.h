@@ -68,7 +68,11 @@ struct Patch_layout
     Layout_curve_type type = Layout_curve_type::OFFSET; ///< offset, node or border curve
     std::size_t edge = none;   ///< OFFSET and BORDER: the feature-graph edge; NODE: the edge it crosses (none at a split)
     std::size_t side = 0;      ///< OFFSET: 0 into the left region of the edge, 1 into the right one
-    std::size_t region = none; ///< OFFSET: the region it lies in
+    /// OFFSET and BORDER: the region it lies in; NODE: the face patch it closes off (at a
+    /// split offset node, a rounded corner, or beside an edge not offset on that side:
+    /// its other side is then the fillet of `edge`, or the node patch if `edge` is none),
+    /// none for a node curve between a fillet and a node patch
+    std::size_t region = none;
     std::size_t node = none;   ///< NODE: the node it surrounds
     std::size_t start = none;  ///< offset node at its first vertex (none for a closed curve)
     std::size_t end = none;    ///< offset node at its last vertex (none for a closed curve)

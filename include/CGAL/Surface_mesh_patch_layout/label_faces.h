@@ -93,11 +93,12 @@ std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh&
         left = find(face_patch_of_region, c.region);
         break;
       case Layout_curve_type::NODE:
-        left = find(node_patch_of_node, c.node);
-        if(c.edge != none) right = find(fillet_of_edge, c.edge);
+        left = c.region != none && c.edge != none ? find(fillet_of_edge, c.edge) : find(node_patch_of_node, c.node);
+        if(c.region == none) { if(c.edge != none) right = find(fillet_of_edge, c.edge); }
         else if(!c.locations.empty())
         {
-          right = find(face_patch_of_region, layout.offset_nodes[c.start].region);
+          // it closes off a face patch; the node lies on the other side
+          right = find(face_patch_of_region, c.region);
           const auto& mid_l = c.locations[c.locations.size() / 2];
           const Vec3 a = point(c.locations.front()), b = point(c.locations.back()), mid = point(mid_l);
           const auto h = halfedge(mid_l.first, tm);

@@ -113,6 +113,7 @@ public:
     make_corner_arcs();
     find_splits();
     refine_offset_nodes();
+    merge_crossed_offset_nodes();
     layout_.curves.clear();
     // offset curves: computed independently per (edge, side), then appended in order
     std::vector<std::pair<std::size_t, std::size_t>> jobs;
@@ -464,6 +465,7 @@ private:
       // a small fillet around a large one
 
       if(!reflex && radius < std::max(3 * mean_edge_, 1 / std::max(kappa_[e1], kappa_[e2]))) continue;
+      if(arc_passes_other_end(n, r, e1, start) || arc_passes_other_end(n, r, e2, end)) continue;
       auto make_node = [&](std::size_t e, const Vec3& p) {
         typename Layout::Offset_node o;
         o.node = n;
@@ -484,22 +486,107 @@ private:
       corner_curves_.push_back(curve);
       corners_.insert(key);
     }
-    // offset nodes that no (node, region) uses any more are dropped
+    for(auto it = offset_node_of_.begin(); it != offset_node_of_.end();)
+      it = corners_.count(it->first) ? offset_node_of_.erase(it) : std::next(it);
+    drop_unused_offset_nodes();
+  }
+
+  // Offset nodes that no (node, region) and no corner uses any more are dropped.
+  void drop_unused_offset_nodes()
+  {
     std::vector<char> used(layout_.offset_nodes.size(), 0);
-    for(const auto& entry : offset_node_of_) if(!corners_.count(entry.first)) used[entry.second] = 1;
+    for(const auto& entry : offset_node_of_) used[entry.second] = 1;
     for(const auto& entry : corner_node_of_) used[entry.second] = 1;
     std::vector<std::size_t> new_index(used.size(), none);
     std::vector<typename Layout::Offset_node> kept;
     for(std::size_t i = 0; i < used.size(); ++i)
       if(used[i]) { new_index[i] = kept.size(); kept.push_back(layout_.offset_nodes[i]); }
     layout_.offset_nodes.swap(kept);
-    for(auto it = offset_node_of_.begin(); it != offset_node_of_.end();)
-    {
-      if(corners_.count(it->first)) it = offset_node_of_.erase(it);
-      else { it->second = new_index[it->second]; ++it; }
-    }
+    for(auto& entry : offset_node_of_) entry.second = new_index[entry.second];
     for(auto& entry : corner_node_of_) entry.second = new_index[entry.second];
     for(auto& c : corner_curves_) { c.start = new_index[c.start]; c.end = new_index[c.end]; }
+  }
+
+  // Arc length along edge e from its end at node n to the point of its curve closest to x.
+  double distance_along_from(std::size_t e, std::size_t n, const Vec3& x) const
+  {
+    const Polyline pl = polyline_of(e);
+    const double t = pl.closest(x);
+    return graph_.edges[e].source_node == n ? t : pl.length() - t;
+  }
+
+  // Two nodes joined by an edge shorter than the fillets around it (the short ridge of a
+  // hip roof): in a region beside that edge, the flat part ends before the edge's offset
+  // would begin, and the offset nodes of the two nodes pass each other along the edge.
+  // They are one offset node (paper §4.1: offset nodes may coincide), where the tangency
+  // lines of the region's other two edges at these nodes meet; the edge is not offset on
+  // that side.
+  void merge_crossed_offset_nodes()
+  {
+    bool merged = false;
+    for(std::size_t e = 0; e < graph_.edges.size(); ++e)
+    {
+      const auto& edge = graph_.edges[e];
+      if(edge.is_border() || edge.is_closed() || edge.source_node == edge.target_node) continue;
+      const std::size_t a = edge.source_node, b = edge.target_node;
+      for(std::size_t side = 0; side < 2; ++side)
+      {
+        const std::size_t r = side == 0 ? edge.left_region : edge.right_region;
+        if(is_split(a, r) || is_split(b, r) || corners_.count(std::make_pair(a, r)) || corners_.count(std::make_pair(b, r))) continue;
+        const std::size_t oa = offset_node_at(a, r, e), ob = offset_node_at(b, r, e);
+        if(oa == none || ob == none) continue;
+        if(oa != ob)
+        {
+          const double ta = distance_along_from(e, a, point(layout_.offset_nodes[oa].location));
+          const double tb = distance_along_from(e, a, point(layout_.offset_nodes[ob].location));
+          if(tb - ta >= mean_edge_) continue; // in order and apart: the edge is offset here
+          for(auto& entry : offset_node_of_) if(entry.second == ob) entry.second = oa;
+          merged = true;
+        }
+        place_shared_offset_node(oa, a, b, r, e);
+      }
+    }
+    if(merged) drop_unused_offset_nodes();
+  }
+
+  // The offset node shared by nodes a and b (joined by edge e) in region r: where the
+  // tangency lines of the other edges of r at a and at b meet, if they do near it.
+  void place_shared_offset_node(std::size_t o, std::size_t a, std::size_t b, std::size_t r, std::size_t e)
+  {
+    auto other_edge = [&](std::size_t n, std::pair<std::size_t, std::size_t>& out) {
+      const auto bounding = bounding_edges(n, r);
+      if(bounding.size() != 2) return false;
+      out = bounding[0].first == e ? bounding[1] : bounding[0];
+      return out.first != e;
+    };
+    std::pair<std::size_t, std::size_t> ea, eb;
+    if(!other_edge(a, ea) || !other_edge(b, eb)) return;
+    Vec3 o1, d1, o2, d2;
+    if(!tangency_line_near(ea.first, ea.second, a, o1, d1) || !tangency_line_near(eb.first, eb.second, b, o2, d2)) return;
+    const double c = dot(d1, d2);
+    if(std::abs(c) > std::cos(10 * M_PI / 180)) return;
+    const Vec3 w = o1 - o2;
+    const double den = 1 - c * c, p = dot(d1, w), q = dot(d2, w);
+    const Vec3 x1 = o1 + d1 * ((c * q - p) / den), x2 = o2 + d2 * ((q - c * p) / den);
+    if(distance(x1, x2) > 2 * mean_edge_) return; // the lines do not meet
+    auto& node = layout_.offset_nodes[o];
+    const Vec3 meet = (x1 + x2) * 0.5;
+    if(distance(meet, point(node.location)) > 5 * mean_edge_) return;
+    const Face_location l = projection_.project(meet);
+    if(region_of(l.first) == r) node.location = l;
+  }
+
+  // Whether the end of an arc at node n on edge e (point x) lies as far along e as the
+  // offset node at the other end of e in region r, or within an edge length of it: the
+  // edge is too short for the arc (the short ridge of a hip roof).
+  bool arc_passes_other_end(std::size_t n, std::size_t r, std::size_t e, const Vec3& x) const
+  {
+    const auto& edge = graph_.edges[e];
+    const std::size_t m = edge.source_node == n ? edge.target_node : edge.source_node;
+    if(m == n) return false;
+    const std::size_t o = offset_node_at(m, r, e);
+    if(o == none) return false;
+    return distance_along_from(e, n, x) > distance_along_from(e, n, point(layout_.offset_nodes[o].location)) - mean_edge_;
   }
 
   bool fit_corner_arc_at(std::size_t n, std::size_t r, std::size_t e1, std::size_t s1, std::size_t e2, std::size_t s2,
@@ -535,12 +622,10 @@ private:
       if(!arc.valid || samples.size() < 5 || arc.rms > 0.05 * arc.radius) return false;
       // the arc must end before the part of the lines they were fitted to; else fit
       // them further out once more
-      const Polyline pl1 = polyline_of(e1), pl2 = polyline_of(e2);
-      auto from_node = [&](const Polyline& pl, std::size_t e, const Vec3& x) {
-        const double t = pl.closest(x);
-        return graph_.edges[e].source_node == n ? t : pl.length() - t;
-      };
-      const double a1 = from_node(pl1, e1, arc.start) / rad1, a2 = from_node(pl2, e2, arc.end) / rad2;
+      const double a1 = distance_along_from(e1, n, arc.start) / rad1, a2 = distance_along_from(e2, n, arc.end) / rad2;
+      // each end beside its own fillet, not behind the node (an arc bent around a short
+      // edge to the next corner)
+      if(a1 * rad1 < mean_edge_ || a2 * rad2 < mean_edge_) return false;
       if(a1 > from1 || a2 > from2)
       {
         from1 = std::max(from1, a1 + 1);
@@ -662,7 +747,10 @@ private:
       const double u = seg > 0 ? (t - s[k - 1]) / seg : 0.;
       return {a * (1 - u) + b * u, normalized(b - a)};
     }
-    double closest(const Vec3& q) const
+    double closest(const Vec3& q) const { return closest_with_distance(q).first; }
+    double distance_to(const Vec3& q) const { return closest_with_distance(q).second; }
+    // arc length of the point closest to q, and its distance to q
+    std::pair<double, double> closest_with_distance(const Vec3& q) const
     {
       double best = std::numeric_limits<double>::infinity(), best_t = 0;
       const std::size_t segments = closed ? p.size() : p.size() - 1;
@@ -675,7 +763,7 @@ private:
         const double d = squared_distance(a + (b - a) * u, q);
         if(d < best) { best = d; best_t = s[k] + u * (s[k + 1] - s[k]); }
       }
-      return best_t;
+      return std::make_pair(best_t, std::sqrt(best));
     }
   };
 
@@ -789,12 +877,22 @@ private:
     // the ends: distance to the offset node (an arc of the fillet's radius), or at a
     // split the first valid value from that end
     auto arc = [&](double chord) { const double rad = 1 / kappa_[e]; return chord < 2 * rad ? 2 * rad * std::asin(chord / (2 * rad)) : chord; };
+    // At a split end, a ray near the node may run past the corner of the flat part into
+    // the strip of the node's other edge of r (next to a short edge it even passes the
+    // offset of that edge): a hit nearer to the other edge's curve than to e's is not e's.
+    auto hit_of_other_edge = [&](std::size_t k, std::size_t node) {
+      const Vec3 q = point(shoot_to(starts[k].first, starts[k].second, d[k]));
+      const double own = pl.distance_to(q);
+      for(const auto& other : bounding_edges(node, r))
+        if(other.first != e && polyline_of(other.first).distance_to(q) < own) return true;
+      return false;
+    };
     std::size_t first = 0, last = samples - 1;
     if(!job.closed)
     {
-      if(job.start_split) { while(first < samples && !std::isfinite(d[first])) ++first; }
+      if(job.start_split) { while(first < samples && (!std::isfinite(d[first]) || hit_of_other_edge(first, edge.source_node))) ++first; }
       else d[0] = arc(distance(pl.at(a).first, point(node_a)));
-      if(job.end_split) { while(last > first && !std::isfinite(d[last])) --last; }
+      if(job.end_split) { while(last > first && (!std::isfinite(d[last]) || hit_of_other_edge(last, edge.target_node))) --last; }
       else d[samples - 1] = arc(distance(pl.at(b).first, point(node_b)));
       if(first >= last || !std::isfinite(d[first]) || !std::isfinite(d[last])) return job;
     }
@@ -883,7 +981,9 @@ private:
   }
 
   // ---- node curves (§4.3) ------------------------------------------------------------
-  std::size_t add_node_curve(std::size_t n, std::size_t e, std::size_t from, std::size_t to)
+  // A node curve around node n from offset node `from` to `to`, crossing edge e (none if it
+  // crosses none); `region`: the face patch it closes off, if any (see Layout::Curve).
+  std::size_t add_node_curve(std::size_t n, std::size_t e, std::size_t from, std::size_t to, std::size_t region = none)
   {
     if(from == none || to == none || from == to) return none;
     const Face_location& a = layout_.offset_nodes[from].location;
@@ -893,6 +993,7 @@ private:
     c.type = Layout_curve_type::NODE;
     c.edge = e;
     c.node = n;
+    c.region = region;
     c.start = from;
     c.end = to;
     c.locations = cutter_.cut(a, b, hint);
@@ -903,34 +1004,60 @@ private:
     return layout_.curves.size() - 1;
   }
 
+  // Where the face patch of r ends at node n beside edge e when e is not offset in r: the
+  // offset node of (n, r), or at a split the end of the offset curve of r's other edge.
+  std::size_t face_patch_end(std::size_t n, std::size_t r, std::size_t e) const
+  {
+    if(!is_split(n, r)) return offset_node_at(n, r, e);
+    auto it = split_nodes_.find(std::make_pair(n, r));
+    if(it != split_nodes_.end())
+      for(std::size_t o : it->second)
+        if(layout_.offset_nodes[o].edge != e) return o;
+    return none;
+  }
+
   void add_node_curves()
   {
     for(std::size_t e = 0; e < graph_.edges.size(); ++e)
     {
       const auto& edge = graph_.edges[e];
       if(edge.is_border() || edge.is_closed()) continue;
-      auto left = offset_curve_of_.find(std::make_pair(e, std::size_t(0)));
-      auto right = offset_curve_of_.find(std::make_pair(e, std::size_t(1)));
-      auto end_of = [&](decltype(left) it, std::size_t r, bool at_start) -> std::size_t {
-        if(it == offset_curve_of_.end()) // not offset on this side: the shared offset node
-          return offset_node_at(at_start ? edge.source_node : edge.target_node, r, e);
-        const auto& c = layout_.curves[it->second];
-        return at_start ? c.start : c.end;
-      };
-      if(left == offset_curve_of_.end() && right == offset_curve_of_.end()) continue; // no fillet at all
+      const auto offset = [&](std::size_t side) { return offset_curve_of_.find(std::make_pair(e, side)); };
+      const bool fillet = offset(0) != offset_curve_of_.end() || offset(1) != offset_curve_of_.end();
+      // the ends of the fillet on each side: those of its offset curve, or where the face
+      // patch ends if not offset on this side (its offset nodes coincide, or the edge is
+      // shorter than the blend: then a curve closes the face patch off between them)
+      std::size_t ends[2][2]; // [side][at the target]
+      for(std::size_t side = 0; side < 2; ++side)
+      {
+        const std::size_t r = side == 0 ? edge.left_region : edge.right_region;
+        auto it = offset(side);
+        if(it != offset_curve_of_.end())
+        {
+          ends[side][0] = layout_.curves[it->second].start;
+          ends[side][1] = layout_.curves[it->second].end;
+          continue;
+        }
+        ends[side][0] = face_patch_end(edge.source_node, r, e);
+        ends[side][1] = face_patch_end(edge.target_node, r, e);
+        if(edge.source_node != edge.target_node)
+          add_node_curve(edge.source_node, fillet ? e : none, ends[side][0], ends[side][1], r);
+      }
+      if(!fillet) continue;
       // from the left offset node to the right one, at both ends
-      add_node_curve(edge.source_node, e, end_of(right, edge.right_region, true), end_of(left, edge.left_region, true));
-      add_node_curve(edge.target_node, e, end_of(left, edge.left_region, false), end_of(right, edge.right_region, false));
+      add_node_curve(edge.source_node, e, ends[1][0], ends[0][0]);
+      add_node_curve(edge.target_node, e, ends[0][1], ends[1][1]);
     }
     // at a split offset node, its two halves joined
     for(const auto& s : split_nodes_)
-      if(s.second.size() == 2) add_node_curve(s.first.first, none, s.second[0], s.second[1]);
+      if(s.second.size() == 2) add_node_curve(s.first.first, none, s.second[0], s.second[1], s.first.second);
     // at a rounded corner (reflex, or convex with a large arc), the arc between its ends
     for(const Corner_curve& corner : corner_curves_)
     {
       typename Layout::Curve c;
       c.type = Layout_curve_type::NODE;
       c.node = corner.node;
+      c.region = layout_.offset_nodes[corner.start].region;
       c.start = corner.start;
       c.end = corner.end;
       c.locations = corner.locations;
@@ -951,10 +1078,7 @@ private:
       for(std::size_t i = 0; i < layout_.curves.size(); ++i)
       {
         const auto& c = layout_.curves[i];
-        const bool offset_in_r = (c.type != Layout_curve_type::NODE) && c.region == r;
-        const bool split_in_r = c.type == Layout_curve_type::NODE && c.edge == none &&
-                                layout_.offset_nodes[c.start].region == r;
-        if(offset_in_r || split_in_r) ids.push_back(i);
+        if(c.region == r) ids.push_back(i); // its offset, border and closing node curves
       }
       // A region bounded by feature edges but with no curve of its own has no flat part
       // the rays reached (a region of a user graph that is all blend): its faces belong to
@@ -995,7 +1119,11 @@ private:
     std::map<std::size_t, std::vector<std::size_t>> curves_of_group;
     for(std::size_t n = 0; n < graph_.nodes.size(); ++n) curves_of_group[find(n)];
     for(std::size_t i = 0; i < layout_.curves.size(); ++i)
-      if(layout_.curves[i].type == Layout_curve_type::NODE) curves_of_group[find(layout_.curves[i].node)].push_back(i);
+    {
+      const auto& c = layout_.curves[i];
+      const bool between_face_patch_and_fillet = c.region != none && c.edge != none;
+      if(c.type == Layout_curve_type::NODE && !between_face_patch_and_fillet) curves_of_group[find(c.node)].push_back(i);
+    }
     for(const auto& g : curves_of_group)
     {
       Cell cell;
