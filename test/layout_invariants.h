@@ -16,6 +16,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/squared_distance_3.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -58,16 +59,19 @@ inline bool cells_connected(const Mesh& m, const std::vector<std::size_t>& patch
 }
 
 // The first pair of curves of `layout` that touch (come within a hundredth of an edge
-// length) away from the offset nodes, as "i and j", or "" if none: crossing curves, or a
-// curve running into another one, make cells that no cycle of curves bounds.
+// length) farther than an edge length from the offset nodes, as "i and j", or "" if
+// none: crossing curves, or a curve running into another one, make cells that no cycle
+// of curves bounds.
 template <class Layout>
 std::string curves_touching_away_from_offset_nodes(const Mesh& input, const Layout& layout)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   double h = 0;
-  for(auto e : input.edges()) h += std::sqrt(CGAL::to_double(PMP::edge_length(e, input)));
+  for(auto e : input.edges()) h += CGAL::to_double(PMP::edge_length(e, input));
   h /= double(input.number_of_edges());
-  const double touch = 1e-2 * h, near_node = 0.5 * h;
+  // two curves that leave an offset node at a small angle run within a hair of each other
+  // for up to about an edge length (they are drawn at the resolution of the mesh)
+  const double touch = 1e-2 * h, near_node = h;
   std::vector<K::Point_3> nodes;
   for(const auto& o : layout.offset_nodes) nodes.push_back(PMP::construct_point(o.location, input));
   std::vector<std::vector<K::Segment_3>> segments(layout.curves.size());

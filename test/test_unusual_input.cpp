@@ -376,14 +376,7 @@ TEST_P(NoisyPart, KeepsTheSameCells)
   EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), clean.cells(PL::Cell_type::FACE_PATCH));
   EXPECT_EQ(r.cells(PL::Cell_type::FILLET), clean.cells(PL::Cell_type::FILLET));
   EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), clean.cells(PL::Cell_type::NODE_PATCH));
-  // every face in one cell, each cell connected (labelling the input faces; at 2 % the
-  // cut leaves a few curve pieces out, see the closing note of issue 8)
-  std::vector<std::size_t> patch(m.number_of_faces());
-  std::vector<PL::Cell_type> type(m.number_of_faces());
-  PL::label_faces_with_patch_layout(m, r.graph, r.layout, boost::make_iterator_property_map(patch.begin(), get(boost::face_index, m)),
-                                    boost::make_iterator_property_map(type.begin(), get(boost::face_index, m)));
-  for(std::size_t x : patch) ASSERT_LT(x, r.layout.cells.size());
-  EXPECT_TRUE(invariants::cells_connected(m, patch));
+  invariants::expect_layout_invariants(m, r.graph, r.layout, std::string(c.part) + " with noise");
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, NoisyPart,

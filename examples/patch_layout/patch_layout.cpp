@@ -89,13 +89,14 @@ struct Curvature_result
 Curvature_result compute_curvatures(const Mesh& mesh, const Tool_options& o)
 {
   Curvature_result r;
-  r.ball_radius = o.ball_radius ? *o.ball_radius : PL::default_curvature_ball_radius(mesh);
   r.vertex.resize(mesh.number_of_vertices());
   r.face.resize(mesh.number_of_faces());
   auto vcm = boost::make_iterator_property_map(r.vertex.begin(), get(boost::vertex_index, mesh));
   auto fcm = boost::make_iterator_property_map(r.face.begin(), get(boost::face_index, mesh));
-  PL::estimate_vertex_principal_curvatures(mesh, vcm,
-    CGAL::parameters::ball_radius(r.ball_radius).concurrency_tag(CGAL::Parallel_if_available_tag()));
+  // without --curvature-radius the library picks the radius (larger on noisy meshes)
+  const auto parallel = CGAL::parameters::concurrency_tag(CGAL::Parallel_if_available_tag());
+  r.ball_radius = o.ball_radius ? PL::estimate_vertex_principal_curvatures(mesh, vcm, parallel.ball_radius(*o.ball_radius))
+                                : PL::estimate_vertex_principal_curvatures(mesh, vcm, parallel);
   PL::average_principal_curvatures_per_face(mesh, vcm, fcm);
   return r;
 }

@@ -8,6 +8,7 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INITIAL_REGIONS_H
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
@@ -60,70 +61,20 @@ std::vector<Vec3> face_centroids(const TriangleMesh& tm, VertexPointMap vpm, Fac
   return c;
 }
 
-// Value below which the area-weighted share `q` of `values` lies.
-inline double weighted_quantile(std::vector<std::pair<double, double>> value_weight, double q)
-{
-  if(value_weight.empty()) return 0;
-  std::sort(value_weight.begin(), value_weight.end());
-  double total = 0;
-  for(const auto& vw : value_weight) total += vw.second;
-  double acc = 0;
-  for(const auto& vw : value_weight)
-  {
-    acc += vw.second;
-    if(acc >= q * total) return vw.first;
-  }
-  return value_weight.back().first;
-}
-
-// The flatness threshold: Otsu's two-class split of the area-weighted distribution of
-// log |k_max|. Planes (zero curvature up to noise) and blends (curvature about 1/r) are
-// two clusters whatever the scale of the part, its sampling or its noise; taking the
-// logarithm makes the split independent of the scale and keeps blends of very different
-// radii in one class. Values are floored at 1e-3 of the sharpest curvature (the 99th
-// area percentile), so exact zeros do not dominate. Returns 0 (nothing is flat) when
-// the curvature does not split into two classes (a sphere), and a threshold above
+// The flatness threshold: between the two classes of split_curvature_classes(), planes
+// and blends, whatever the scale of the part, its sampling or its noise. Returns 0
+// (nothing is flat) when the curvature does not split into two classes far apart, a
+// factor of at least 4 between their means (a sphere, a torus), and a threshold above
 // every curvature when the part is flat everywhere.
 inline double otsu_flatness_threshold(const std::vector<Principal_frame>& curv, const std::vector<double>& area,
                                       double mean_edge)
 {
-  std::vector<std::pair<double, double>> values;
-  values.reserve(curv.size());
-  for(std::size_t i = 0; i < curv.size(); ++i)
-    values.emplace_back(std::abs(curv[i].k_max), area[i]);
-  const double sharpest = weighted_quantile(values, 0.99);
-  // flat everywhere: no curvature above what one edge length in a million would give
-  if(!(sharpest > 1e-6 / mean_edge)) return std::numeric_limits<double>::infinity();
-
-  const double floor_value = 1e-3 * sharpest;
-  for(auto& vw : values) vw.first = std::log(std::max(vw.first, floor_value));
-  std::sort(values.begin(), values.end());
-  double w_total = 0, s_total = 0;
-  for(const auto& vw : values) { w_total += vw.second; s_total += vw.second * vw.first; }
-
-  double w0 = 0, s0 = 0, best = 0, threshold = -std::numeric_limits<double>::infinity();
-  for(std::size_t i = 0; i + 1 < values.size(); ++i)
-  {
-    w0 += values[i].second;
-    s0 += values[i].second * values[i].first;
-    if(values[i + 1].first == values[i].first) continue;
-    const double w1 = w_total - w0;
-    if(w0 <= 0 || w1 <= 0) continue;
-    const double m0 = s0 / w0, m1 = (s_total - s0) / w1;
-    const double between = w0 * w1 * (m0 - m1) * (m0 - m1);
-    if(between > best) { best = between; threshold = 0.5 * (values[i].first + values[i + 1].first); }
-  }
-  // One cluster only (e.g. a sphere or a torus): the classes must be far apart, a factor
-  // of at least 4 between their means, to be planes against blends.
-  if(!(best > 0)) return 0;
-  {
-    double wa = 0, sa = 0, wb = 0, sb = 0;
-    for(const auto& vw : values)
-      if(vw.first < threshold) { wa += vw.second; sa += vw.second * vw.first; }
-      else                     { wb += vw.second; sb += vw.second * vw.first; }
-    if(wa <= 0 || wb <= 0 || sb / wb - sa / wa < std::log(4.)) return 0;
-  }
-  return std::exp(threshold);
+  std::vector<double> abs_k(curv.size());
+  for(std::size_t i = 0; i < curv.size(); ++i) abs_k[i] = std::abs(curv[i].k_max);
+  const Curvature_classes classes = split_curvature_classes(abs_k, area, mean_edge);
+  if(classes.flat_everywhere) return std::numeric_limits<double>::infinity();
+  if(!classes.split || classes.separation() < 4) return 0;
+  return classes.threshold;
 }
 
 // Labels the connected components of the flat faces (|k_max| < tau, adjacent across

@@ -9,6 +9,7 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_PRINCIPAL_CURVATURES_H
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
@@ -138,7 +139,8 @@ Principal_frame to_principal_frame(const Principal_curvatures<GT>& c)
 Returns the default radius of the neighbourhood over which
 `estimate_vertex_principal_curvatures()` integrates the curvature tensor: twice the mean
 edge length of `tm`. It adapts to the sampling of the mesh and to its scale; noisy meshes
-want a larger radius.
+want a larger radius, which `estimate_vertex_principal_curvatures()` takes by itself when
+it is given no radius.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
@@ -210,7 +212,11 @@ it costs `O(n)` passes over the edges, far less than gathering a ball per vertex
       Larger neighbourhoods average out noise but blur narrow features; about twice the
       edge length suits clean meshes, three to five times for noisy scans.}
     \cgalParamType{`double`, positive}
-    \cgalParamDefault{`default_curvature_ball_radius(tm, np)`, twice the mean edge length}
+    \cgalParamDefault{`default_curvature_ball_radius(tm, np)`, twice the mean edge length,
+      enlarged on noisy meshes: by steps of 25 % up to twice that, while the faces' `|k_max|`
+      splits into a flat and a curved class only 2 to 6 times apart (on a clean CAD mesh
+      they are orders of magnitude apart; on a sphere or a torus there is one class). A
+      given radius is used as it is.}
   \cgalParamNEnd
   \cgalParamNBegin{concurrency_tag}
     \cgalParamDescription{runs the loops over vertices and edges in parallel with TBB; the
@@ -220,12 +226,14 @@ it costs `O(n)` passes over the edges, far less than gathering a ball per vertex
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
+\returns the radius used (`ball_radius` if given)
+
 \throws Invalid_input if `tm` has no face, is not a triangle mesh, has a non-finite
         coordinate, or if `ball_radius` is not positive.
 */
 template <class TriangleMesh, class VertexCurvatureMap,
           class NamedParameters = parameters::Default_named_parameters>
-void estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvatureMap vcm,
+double estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvatureMap vcm,
                                           const NamedParameters& np = parameters::default_values())
 {
   using parameters::choose_parameter;
@@ -243,6 +251,7 @@ void estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvatur
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   check_input_mesh(tm, vpm, "estimate_vertex_principal_curvatures");
+  const bool adapt_to_noise = parameters::is_default_parameter<NamedParameters, internal_np::ball_radius_t>::value;
   const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius),
                                          default_curvature_ball_radius(tm, np));
   if(!(radius > 0) || !std::isfinite(radius))
@@ -316,46 +325,88 @@ void estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvatur
 
   // Lazy diffusion steps: x <- x / 2 + mean of the neighbours' x / 2.
   const double h = mean_edge_length(tm, vpm);
-  const std::size_t steps = std::max<std::size_t>(1, std::size_t(std::lround((radius / h) * (radius / h))));
-  for(std::size_t step = 0; step < steps; ++step)
-  {
-    parallel_for<Concurrency_tag>(nv, [&](std::size_t i)
+  auto steps_for = [&](double r) { return std::max<std::size_t>(1, std::size_t(std::lround((r / h) * (r / h)))); };
+  std::size_t done = 0;
+  auto diffuse_until = [&](std::size_t steps) {
+    for(; done < steps; ++done)
     {
-      Measure sum;
-      for(std::size_t k = first[i]; k < first[i + 1]; ++k)
+      parallel_for<Concurrency_tag>(nv, [&](std::size_t i)
       {
-        const Measure& o = measure[neighbor[k]];
-        sum.tensor.add(o.tensor, 1.);
-        sum.normal += o.normal;
-        sum.area += o.area;
-      }
-      const std::size_t degree = first[i + 1] - first[i];
-      const double w = degree > 0 ? 0.5 / double(degree) : 0.;
-      const double self = degree > 0 ? 0.5 : 1.;
-      Measure& out = next_measure[i];
-      out.tensor = Sym3();
-      out.tensor.add(measure[i].tensor, self);
-      out.tensor.add(sum.tensor, w);
-      out.normal = measure[i].normal * self + sum.normal * w;
-      out.area = measure[i].area * self + sum.area * w;
-    });
-    measure.swap(next_measure);
-  }
+        Measure sum;
+        for(std::size_t k = first[i]; k < first[i + 1]; ++k)
+        {
+          const Measure& o = measure[neighbor[k]];
+          sum.tensor.add(o.tensor, 1.);
+          sum.normal += o.normal;
+          sum.area += o.area;
+        }
+        const std::size_t degree = first[i + 1] - first[i];
+        const double w = degree > 0 ? 0.5 / double(degree) : 0.;
+        const double self = degree > 0 ? 0.5 : 1.;
+        Measure& out = next_measure[i];
+        out.tensor = Sym3();
+        out.tensor.add(measure[i].tensor, self);
+        out.tensor.add(sum.tensor, w);
+        out.normal = measure[i].normal * self + sum.normal * w;
+        out.area = measure[i].area * self + sum.area * w;
+      });
+      measure.swap(next_measure);
+    }
+  };
 
   std::vector<Principal_frame> result(nv);
-  parallel_for<Concurrency_tag>(nv, [&](std::size_t i)
+  auto compute_frames = [&] {
+    parallel_for<Concurrency_tag>(nv, [&](std::size_t i)
+    {
+      const Measure& m = measure[i];
+      Vec3 n = normalized(m.normal);
+      if(squared_norm(n) == 0) n = Vec3(0, 0, 1); // degenerate (zero-area) neighbourhood
+      Principal_frame frame = principal_frame_of_normal_cycle_tensor(m.tensor, n);
+      if(m.area > 0) { frame.k_max /= m.area; frame.k_min /= m.area; }
+      else           { frame.k_max = 0; frame.k_min = 0; }
+      result[i] = frame;
+    });
+  };
+
+  double used = radius;
+  if(!adapt_to_noise)
   {
-    const Measure& m = measure[i];
-    Vec3 n = normalized(m.normal);
-    if(squared_norm(n) == 0) n = Vec3(0, 0, 1); // degenerate (zero-area) neighbourhood
-    Principal_frame frame = principal_frame_of_normal_cycle_tensor(m.tensor, n);
-    if(m.area > 0) { frame.k_max /= m.area; frame.k_min /= m.area; }
-    else           { frame.k_max = 0; frame.k_min = 0; }
-    result[i] = frame;
-  });
+    diffuse_until(steps_for(radius));
+    compute_frames();
+  }
+  else
+  {
+    // Noise raises the curvature of the flat faces towards that of the blends; the
+    // diffusion goes on (the same steps as a larger radius) until the two classes of face
+    // curvature are clearly apart again, or the radius reaches twice the default.
+    std::vector<double> face_area(num_faces(tm)), face_k(num_faces(tm));
+    for(face_descriptor f : faces(tm)) face_area[get(fim, f)] = 0.5 * norm(face_normal[get(fim, f)]);
+    for(double factor = 1; ; factor *= 1.25)
+    {
+      used = std::min(radius * factor, 2 * radius);
+      diffuse_until(steps_for(used));
+      compute_frames();
+      if(used >= 2 * radius) break;
+      for(face_descriptor f : faces(tm))
+      {
+        const halfedge_descriptor hf = halfedge(f, tm);
+        double k1 = 0, k2 = 0;
+        for(const vertex_descriptor v : {source(hf, tm), target(hf, tm), target(next(hf, tm), tm)})
+        {
+          k1 += result[get(vim, v)].k_max / 3.;
+          k2 += result[get(vim, v)].k_min / 3.;
+        }
+        face_k[get(fim, f)] = std::max(std::abs(k1), std::abs(k2));
+      }
+      // one class only (a sphere, a torus: nothing to tell apart), or two clearly apart
+      const double separation = split_curvature_classes(face_k, face_area, h).separation();
+      if(separation < single_class_separation || separation >= noise_free_separation) break;
+    }
+  }
 
   for(vertex_descriptor v : verts)
     put(vcm, v, to_principal_curvatures<GT>(result[get(vim, v)]));
+  return used;
 }
 
 /*!
@@ -437,19 +488,21 @@ void average_principal_curvatures_per_face(const TriangleMesh& tm, VertexCurvatu
 \ingroup PkgSurfaceMeshPatchLayoutRef
 
 Convenience: `estimate_vertex_principal_curvatures()` into a temporary vertex map, then
-`average_principal_curvatures_per_face()` into `fcm`. Takes the named parameters of both.
+`average_principal_curvatures_per_face()` into `fcm`. Takes the named parameters of both;
+returns the curvature radius used.
 */
 template <class TriangleMesh, class FaceCurvatureMap,
           class NamedParameters = parameters::Default_named_parameters>
-void estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureMap fcm,
-                                        const NamedParameters& np = parameters::default_values())
+double estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureMap fcm,
+                                          const NamedParameters& np = parameters::default_values())
 {
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   std::vector<Principal_curvatures<GT>> storage(num_vertices(tm));
   const auto map = boost::make_iterator_property_map(storage.begin(), vim);
-  estimate_vertex_principal_curvatures(tm, map, np);
+  const double radius = estimate_vertex_principal_curvatures(tm, map, np);
   average_principal_curvatures_per_face(tm, map, fcm, np);
+  return radius;
 }
 
 } // namespace Surface_mesh_patch_layout

@@ -923,10 +923,29 @@ private:
       if(!job.closed && k + 1 == m && !job.end_split) { job.locations.push_back(node_b); continue; }
       job.locations.push_back(shoot_to(sv[k].first, sv[k].second, job.distance[k]));
     }
+    if(!job.closed) keep_in_order_along(pl, job.locations);
     if(job.start_split) job.start_split_location = job.locations.front();
     if(job.end_split) job.end_split_location = job.locations.back();
     job.valid = true;
     return job;
+  }
+
+  // Drops the inner points of an open offset curve that do not advance along the feature
+  // curve pl: where the curve bends into a node its rays fan out, and on a noisy mesh the
+  // hit of the last ray can fall behind the offset node, across the node curve there.
+  void keep_in_order_along(const Polyline& pl, std::vector<Face_location>& locations) const
+  {
+    if(locations.size() < 3) return;
+    const double last = pl.closest(point(locations.back()));
+    std::vector<Face_location> kept(1, locations.front());
+    double at = pl.closest(point(locations.front()));
+    for(std::size_t k = 1; k + 1 < locations.size(); ++k)
+    {
+      const double t = pl.closest(point(locations[k]));
+      if(t > at && t < last) { kept.push_back(locations[k]); at = t; }
+    }
+    kept.push_back(locations.back());
+    locations.swap(kept);
   }
 
   void add_offset_curve(const Offset_job& job)
@@ -988,7 +1007,6 @@ private:
     if(from == none || to == none || from == to) return none;
     const Face_location& a = layout_.offset_nodes[from].location;
     const Face_location& b = layout_.offset_nodes[to].location;
-    const Vec3 hint = walker_.face_normal(a.first) + walker_.face_normal(b.first);
     typename Layout::Curve c;
     c.type = Layout_curve_type::NODE;
     c.edge = e;
@@ -996,7 +1014,7 @@ private:
     c.region = region;
     c.start = from;
     c.end = to;
-    c.locations = cutter_.cut(a, b, hint);
+    c.locations = cutter_.cut_either_way(a, b, walker_.face_normal(a.first), walker_.face_normal(b.first));
     if(c.locations.empty()) // the cut did not reach: the geodesic chord, projected
       for(int k = 0; k <= 8; ++k)
         c.locations.push_back(k == 0 ? a : (k == 8 ? b : projection_.project(point(a) + (point(b) - point(a)) * (k / 8.))));

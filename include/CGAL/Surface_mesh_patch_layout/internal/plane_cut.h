@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -104,6 +105,22 @@ public:
     return out;
   }
 
+  // The cut from `from` to `to` as above with the mean of the two normals; on a noisy mesh,
+  // where the walk misses its target from one end, it is tried from the other, then with
+  // each normal alone. Empty if none reaches.
+  std::vector<Face_location> cut_either_way(const Face_location& from, const Face_location& to,
+                                            const Vec3& normal_from, const Vec3& normal_to) const
+  {
+    for(const Vec3& hint : {normal_from + normal_to, normal_from, normal_to})
+    {
+      std::vector<Face_location> out = cut(from, to, hint);
+      if(!out.empty()) return out;
+      out = cut(to, from, hint);
+      if(!out.empty()) { std::reverse(out.begin(), out.end()); return out; }
+    }
+    return {};
+  }
+
 private:
   Vec3 point(vertex_descriptor v) const { return geometry_.point(v); }
   Vec3 point(const Face_location& l) const { return geometry_.point(l); }
@@ -151,7 +168,7 @@ curve_with_crossings(const std::vector<CGAL::Polygon_mesh_processing::Face_locat
     const Face_location& b = locations[(k + 1) % n];
     std::vector<Face_location> piece;
     if(geometry.contains(a.first, b) || geometry.contains(b.first, a)) piece = {a, b};
-    else piece = cutter.cut(a, b, geometry.normal(a.first) + geometry.normal(b.first));
+    else piece = cutter.cut_either_way(a, b, geometry.normal(a.first), geometry.normal(b.first));
     if(piece.empty()) { piece = {a, b}; ++failures; }
     dense.insert(dense.end(), piece.begin() + (dense.empty() ? 0 : 1), piece.end());
   }
