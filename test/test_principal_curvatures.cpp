@@ -2,9 +2,11 @@
 // irregularly meshed analytic surfaces, and its contract (order, sign, scale, errors).
 
 #include "analytic_surfaces.h"
+#include "cad_parts.h"
 
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/generators.h>
 
@@ -13,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 namespace PL = CGAL::Surface_mesh_patch_layout;
@@ -184,6 +187,42 @@ TEST(PrincipalCurvatures, LargerBallAveragesNoise)
   EXPECT_LT(large.k_max, 0.1);
   EXPECT_LT(large.d_min_deg, 5.);
   EXPECT_LT(large.k_max, small.k_max);
+}
+
+TEST(PrincipalCurvatures, DefaultRadiusGrowsOnNoisyPartsOnly)
+{
+  // A CAD part: planes (|k_max| ~ 0) and fillets (1 / 0.4). With noise of a quarter of the
+  // edge length the planes' curvature noise comes within a factor 6 of the fillets' at
+  // the default radius; the radius chosen must bring it back below that.
+  const cad::Part p = cad::load("small_box");
+  const double default_radius = PL::default_curvature_ball_radius(p.mesh);
+  auto separation_at = [](const Mesh& m, double radius) {
+    std::vector<Curvatures> face(m.number_of_faces());
+    PL::estimate_face_principal_curvatures(m, boost::make_iterator_property_map(face.begin(), get(boost::face_index, m)),
+                                           CGAL::parameters::ball_radius(radius));
+    std::vector<double> k, area;
+    for(face_descriptor f : m.faces())
+    {
+      k.push_back(std::abs(face[f].k_max));
+      area.push_back(CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, m)));
+    }
+    return PL::internal::split_curvature_classes(k, area, PL::default_curvature_ball_radius(m) / 2).separation();
+  };
+  std::vector<Curvatures> curv(p.mesh.number_of_vertices());
+  const auto vmap = [](std::vector<Curvatures>& c, const Mesh& m) { return boost::make_iterator_property_map(c.begin(), get(boost::vertex_index, m)); };
+  EXPECT_EQ(PL::estimate_vertex_principal_curvatures(p.mesh, vmap(curv, p.mesh)), default_radius) << "clean: the default";
+
+  Mesh noisy = p.mesh;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0., default_radius / 2 / 4);
+  for(vertex_descriptor v : noisy.vertices()) noisy.point(v) = noisy.point(v) + K::Vector_3(noise(rng), noise(rng), noise(rng));
+  ASSERT_LT(separation_at(noisy, default_radius), 6.) << "the noise must matter at the default radius";
+  const double chosen = PL::estimate_vertex_principal_curvatures(noisy, vmap(curv, noisy));
+  EXPECT_GT(chosen, default_radius);
+  EXPECT_LE(chosen, 2 * default_radius);
+  EXPECT_GE(separation_at(noisy, chosen), 6.);
+  // a given radius is used as it is
+  EXPECT_EQ(PL::estimate_vertex_principal_curvatures(noisy, vmap(curv, noisy), CGAL::parameters::ball_radius(default_radius)), default_radius);
 }
 
 TEST(PrincipalCurvatures, FaceAverageInFacePlaneAndAccurate)

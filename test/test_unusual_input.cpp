@@ -382,3 +382,8 @@ TEST_P(NoisyPart, KeepsTheSameCells)
 INSTANTIATE_TEST_SUITE_P(Levels, NoisyPart,
                          ::testing::Combine(::testing::Values(Noisy_case{"small_box", 0.4, 26}, Noisy_case{"small_bracket", 0.25, 38}),
                                             ::testing::Values(0.005, 0.01, 0.02)));
+// The development parts are meshed twice as finely for their fillet radius: 2 % of the
+// radius there is 4 % here, relative to the edge length (where the curvature noise comes
+// from); this needs the larger curvature radius the estimation picks on noisy meshes.
+INSTANTIATE_TEST_SUITE_P(AsNoisyForItsEdgesAsTheDevelopmentBoxAtTwoPercent, NoisyPart,
+                         ::testing::Combine(::testing::Values(Noisy_case{"small_box", 0.4, 26}), ::testing::Values(0.04)));
