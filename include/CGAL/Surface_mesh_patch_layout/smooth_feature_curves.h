@@ -159,7 +159,7 @@ public:
         for(std::size_t i = 0; i < p.size(); ++i)
         {
           if(!closed_ && (i == 0 || i + 1 == p.size())) continue; // the nodes are fixed
-          trial_loc[i] = proj_.project(p[i] - g[i] * lambda);
+          trial_loc[i] = proj_.project(p[i] - g[i] * lambda, loc[i].first);
           trial_p[i] = proj_.point(trial_loc[i]);
         }
         const double E_trial = this->energy(trial_loc, trial_p);
@@ -331,7 +331,7 @@ private:
         const int pieces = int(std::ceil(distance(p[k], q) / (1.5 * spacing_)));
         for(int m = 1; m < pieces; ++m)
         {
-          const Face_location l = proj_.project(p[k] + (q - p[k]) * (double(m) / pieces));
+          const Face_location l = proj_.project(p[k] + (q - p[k]) * (double(m) / pieces), loc[k].first);
           out_loc.push_back(l);
           out_p.push_back(proj_.point(l));
         }

@@ -60,44 +60,69 @@ struct Curvature_classes
 // Otsu's two-class split of the area-weighted distribution of log |k_max| (`abs_k` and
 // `area` per face). Taking the logarithm makes the split independent of the scale and
 // keeps blends of very different radii in one class. Values are floored at 1e-3 of the
-// sharpest curvature (the 99th area percentile), so exact zeros do not dominate.
+// sharpest curvature (the 99th area percentile), so exact zeros do not dominate. The
+// distribution is binned finely (a few thousandths of a factor e per bin), so the split
+// costs two passes over the faces instead of a sort.
 inline Curvature_classes split_curvature_classes(const std::vector<double>& abs_k, const std::vector<double>& area,
                                                  double mean_edge)
 {
   Curvature_classes out;
-  std::vector<std::pair<double, double>> values;
-  values.reserve(abs_k.size());
-  for(std::size_t i = 0; i < abs_k.size(); ++i) values.emplace_back(abs_k[i], area[i]);
-  const double sharpest = weighted_quantile(values, 0.99);
+  const std::size_t bins = 4096;
+  double largest = 0, total = 0;
+  for(std::size_t i = 0; i < abs_k.size(); ++i) { largest = std::max(largest, abs_k[i]); total += area[i]; }
+  if(!(largest > 1e-6 / mean_edge) || !(total > 0)) { out.flat_everywhere = true; return out; }
+  // the sharpest curvature: the 99th area percentile, from a histogram over 12 decades
+  const double top = std::log(largest), span = 12 * std::log(10.);
+  auto bin_of = [&](double log_k, double low, double width) {
+    const double x = (log_k - low) / width;
+    return x <= 0 ? std::size_t(0) : std::min(bins - 1, std::size_t(x));
+  };
+  std::vector<double> weight(bins, 0.);
+  for(std::size_t i = 0; i < abs_k.size(); ++i)
+    if(abs_k[i] > 0) weight[bin_of(std::log(abs_k[i]), top - span, span / bins)] += area[i];
+    else weight[0] += area[i];
+  double acc = 0, sharpest = largest;
+  for(std::size_t b = 0; b < bins; ++b)
+  {
+    acc += weight[b];
+    if(acc >= 0.99 * total) { sharpest = std::exp(top - span + span * double(b + 1) / bins); break; }
+  }
   // flat everywhere: no curvature above what one edge length in a million would give
   if(!(sharpest > 1e-6 / mean_edge)) { out.flat_everywhere = true; return out; }
 
-  const double floor_value = 1e-3 * sharpest;
-  for(auto& vw : values) vw.first = std::log(std::max(vw.first, floor_value));
-  std::sort(values.begin(), values.end());
-  double w_total = 0, s_total = 0;
-  for(const auto& vw : values) { w_total += vw.second; s_total += vw.second * vw.first; }
-
-  double w0 = 0, s0 = 0, best = 0, threshold = 0;
-  for(std::size_t i = 0; i + 1 < values.size(); ++i)
+  // the floored logarithms, binned with their weighted sums, then Otsu over the bins
+  const double low = std::log(1e-3 * sharpest), width = std::max(top - low, 1e-12) / bins;
+  std::vector<double> sum(bins, 0.);
+  std::fill(weight.begin(), weight.end(), 0.);
+  double s_total = 0;
+  for(std::size_t i = 0; i < abs_k.size(); ++i)
   {
-    w0 += values[i].second;
-    s0 += values[i].second * values[i].first;
-    if(values[i + 1].first == values[i].first) continue;
-    const double w1 = w_total - w0;
+    const double v = std::max(low, abs_k[i] > 0 ? std::log(abs_k[i]) : low);
+    const std::size_t b = bin_of(v, low, width);
+    weight[b] += area[i];
+    sum[b] += area[i] * v;
+    s_total += area[i] * v;
+  }
+  double w0 = 0, s0 = 0, best = 0;
+  std::size_t split_after = bins;
+  for(std::size_t b = 0; b + 1 < bins; ++b)
+  {
+    w0 += weight[b];
+    s0 += sum[b];
+    if(weight[b + 1] == 0 && b + 2 < bins) continue; // the same split as at the next filled bin
+    const double w1 = total - w0;
     if(w0 <= 0 || w1 <= 0) continue;
     const double m0 = s0 / w0, m1 = (s_total - s0) / w1;
     const double between = w0 * w1 * (m0 - m1) * (m0 - m1);
-    if(between > best) { best = between; threshold = 0.5 * (values[i].first + values[i + 1].first); }
+    if(between > best) { best = between; split_after = b; }
   }
-  if(!(best > 0)) return out;
-  double wa = 0, sa = 0, wb = 0, sb = 0;
-  for(const auto& vw : values)
-    if(vw.first < threshold) { wa += vw.second; sa += vw.second * vw.first; }
-    else                     { wb += vw.second; sb += vw.second * vw.first; }
+  if(!(best > 0) || split_after == bins) return out;
+  double wa = 0, sa = 0;
+  for(std::size_t b = 0; b <= split_after; ++b) { wa += weight[b]; sa += sum[b]; }
+  const double wb = total - wa, sb = s_total - sa;
   if(wa <= 0 || wb <= 0) return out;
   out.split = true;
-  out.threshold = std::exp(threshold);
+  out.threshold = std::exp(low + width * double(split_after + 1));
   out.flat_mean = std::exp(sa / wa);
   out.curved_mean = std::exp(sb / wb);
   return out;

@@ -386,7 +386,7 @@ private:
       const Vec3 corner = (o1 + d1 * s1 + o2 + d2 * s2) * 0.5;
       auto& node = layout_.offset_nodes[entry.second];
       if(distance(corner, point(node.location)) > 5 * mean_edge_) continue;
-      const Face_location l = projection_.project(corner);
+      const Face_location l = projection_.project(corner, node.location.first);
       if(region_of(l.first) != r) continue;
       node.location = l;
     }
@@ -466,20 +466,20 @@ private:
 
       if(!reflex && radius < std::max(3 * mean_edge_, 1 / std::max(kappa_[e1], kappa_[e2]))) continue;
       if(arc_passes_other_end(n, r, e1, start) || arc_passes_other_end(n, r, e2, end)) continue;
-      auto make_node = [&](std::size_t e, const Vec3& p) {
+      auto make_node = [&](std::size_t e, const Vec3& p, face_descriptor near) {
         typename Layout::Offset_node o;
         o.node = n;
         o.region = r;
         o.edge = e;
-        o.location = projection_.project(p);
+        o.location = projection_.project(p, near);
         layout_.offset_nodes.push_back(o);
         corner_node_of_[std::make_tuple(n, r, e)] = layout_.offset_nodes.size() - 1;
         return layout_.offset_nodes.size() - 1;
       };
       Corner_curve curve;
       curve.node = n;
-      curve.start = make_node(e1, start);
-      curve.end = make_node(e2, end);
+      curve.start = make_node(e1, start, arc_locations.front().first);
+      curve.end = make_node(e2, end, arc_locations.back().first);
       curve.locations = arc_locations;
       curve.locations.front() = layout_.offset_nodes[curve.start].location;
       curve.locations.back() = layout_.offset_nodes[curve.end].location;
@@ -572,7 +572,7 @@ private:
     auto& node = layout_.offset_nodes[o];
     const Vec3 meet = (x1 + x2) * 0.5;
     if(distance(meet, point(node.location)) > 5 * mean_edge_) return;
-    const Face_location l = projection_.project(meet);
+    const Face_location l = projection_.project(meet, node.location.first);
     if(region_of(l.first) == r) node.location = l;
   }
 
@@ -633,9 +633,12 @@ private:
         continue;
       }
       locations.clear();
+      // walked from the first guess of the offset node, near the corner
+      face_descriptor near = layout_.offset_nodes[offset_node_of_.at(std::make_pair(n, r))].location.first;
       for(const Vec3& x : arc.points(mean_edge_))
       {
-        const Face_location l = projection_.project(x);
+        const Face_location l = projection_.project(x, near);
+        near = l.first;
         if(region_of(l.first) != r) return false;
         locations.push_back(l);
       }
@@ -728,6 +731,7 @@ private:
   struct Polyline
   {
     std::vector<Vec3> p;
+    std::vector<face_descriptor> face; // of each point: where to look for points near it
     std::vector<double> s;
     bool closed = false;
     double length() const { return s.empty() ? 0 : s.back(); }
@@ -746,6 +750,16 @@ private:
       const double seg = s[k] - s[k - 1];
       const double u = seg > 0 ? (t - s[k - 1]) / seg : 0.;
       return {a * (1 - u) + b * u, normalized(b - a)};
+    }
+    // the index of the point that starts the segment at arc length t
+    std::size_t index_at(double t) const
+    {
+      const double L = length();
+      if(p.size() < 2 || !(L > 0)) return 0;
+      if(closed) { t = std::fmod(t, L); if(t < 0) t += L; }
+      t = std::max(0., std::min(L, t));
+      const std::size_t k = std::size_t(std::upper_bound(s.begin(), s.end(), t) - s.begin());
+      return (std::min(std::max<std::size_t>(k, 1), s.size() - 1) - 1) % p.size();
     }
     double closest(const Vec3& q) const { return closest_with_distance(q).first; }
     double distance_to(const Vec3& q) const { return closest_with_distance(q).second; }
@@ -771,7 +785,7 @@ private:
   {
     Polyline pl;
     pl.closed = feature_curves_[e].closed;
-    for(const auto& l : feature_curves_[e].locations) pl.p.push_back(point(l));
+    for(const auto& l : feature_curves_[e].locations) { pl.p.push_back(point(l)); pl.face.push_back(l.first); }
     pl.s.assign(1, 0.);
     const std::size_t segments = pl.closed ? pl.p.size() : pl.p.size() - 1;
     for(std::size_t k = 0; k < segments; ++k) pl.s.push_back(pl.s.back() + distance(pl.p[k], pl.p[(k + 1) % pl.p.size()]));
@@ -783,7 +797,7 @@ private:
   std::pair<Face_location, Vec3> ray_start(const Polyline& pl, double t, std::size_t side) const
   {
     const auto pt = pl.at(t);
-    const Face_location l = projection_.project(pt.first);
+    const Face_location l = projection_.project(pt.first, pl.face[pl.index_at(t)]);
     const Vec3 n = walker_.face_normal(l.first);
     // the tangent over two edge lengths on either side: the tangent of one segment flips
     // where a smoothed curve on a noisy mesh jitters back by a hair, and the ray with it
@@ -807,16 +821,32 @@ private:
     // the smoothed curve may run a little on the other side of the region boundary, so the
     // ray may cross other faces until it reaches r, but not after
     bool reached = region_of(start.first) == r;
-    auto in_region = [&](face_descriptor f) {
+    // The walk also stops after a face of r whose corners all lie below half of a
+    // curvature the ray has already seen (every point of a face it entered before lies at
+    // least as high as that face's lowest corner): the scan below finds its answer in that
+    // face at the latest, and the rest of the way (rays reach several fillet radii) is
+    // saved. The last point of a walk cut short lies in the next face; it is read as a
+    // point of the face walked through, as it would be on the whole walk.
+    double seen = k_at(start);
+    bool cut_next = false, cut = false;
+    face_descriptor last_walked = start.first;
+    auto keep_going = [&](face_descriptor f) {
+      if(cut_next) { cut = true; return false; }
       reached = reached || region_of(f) == r;
-      return !reached || region_of(f) == r || region_of(f) == none;
+      if(reached && region_of(f) != r && region_of(f) != none) return false;
+      const auto c = walker_.corners(f);
+      const double k0 = vertex_k_[get(vim_, c[0])], k1 = vertex_k_[get(vim_, c[1])], k2 = vertex_k_[get(vim_, c[2])];
+      cut_next = region_of(f) == r && std::max(k0, std::max(k1, k2)) < 0.5 * seen;
+      seen = std::max(seen, std::min(k0, std::min(k1, k2)));
+      last_walked = f;
+      return true;
     };
-    const auto path = walker_.walk(start, dir, max_length, in_region);
+    const auto path = walker_.walk(start, dir, max_length, keep_going);
     const auto& pts = path.points;
     double highest = pts.empty() ? 0. : k_at(pts[0].location);
     for(std::size_t k = 0; k + 1 < pts.size(); ++k)
     {
-      const face_descriptor f = pts[k + 1].location.first;
+      const face_descriptor f = cut && k + 2 == pts.size() ? last_walked : pts[k + 1].location.first;
       if(region_of(f) == r && initial_[get(fim_, f)]) return pts[k + 1].length;
       const double k0 = k_at(pts[k].location), k1 = k_at(pts[k + 1].location);
       highest = std::max(highest, k0);
@@ -1017,7 +1047,7 @@ private:
     c.locations = cutter_.cut_either_way(a, b, walker_.face_normal(a.first), walker_.face_normal(b.first));
     if(c.locations.empty()) // the cut did not reach: the geodesic chord, projected
       for(int k = 0; k <= 8; ++k)
-        c.locations.push_back(k == 0 ? a : (k == 8 ? b : projection_.project(point(a) + (point(b) - point(a)) * (k / 8.))));
+        c.locations.push_back(k == 0 ? a : (k == 8 ? b : projection_.project(point(a) + (point(b) - point(a)) * (k / 8.), c.locations.back().first)));
     layout_.curves.push_back(c);
     return layout_.curves.size() - 1;
   }
