@@ -275,10 +275,14 @@ int main(int argc, char** argv)
       benchmark::DoNotOptimize(m.number_of_faces());
     });
     register_stage("all_whole_pipeline", p, [](Part& q) {
+      // as the tool and the README run it: the face curvatures once, for every step
       Mesh m = q.mesh;
+      std::vector<PL::Principal_curvatures<K>> curvature(m.number_of_faces());
+      const auto fcm = boost::make_iterator_property_map(curvature.begin(), get(boost::face_index, m));
+      PL::estimate_face_principal_curvatures(m, fcm);
       std::vector<std::size_t> r(m.number_of_faces());
-      auto g = PL::compute_feature_graph(m, rmap(r, m));
-      auto layout = PL::compute_patch_layout(m, g);
+      auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm));
+      auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm));
       auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
       auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
       auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;

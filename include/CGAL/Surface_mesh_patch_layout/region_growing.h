@@ -78,8 +78,17 @@ void grow_stage(const TriangleMesh& tm, FaceIndexMap fim,
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   std::uint64_t order = 0;
   auto key = [&](std::size_t i) { return feature(i) + compactness * path[i]; };
+  // only faces with a free neighbour can grow (the others would pop and do nothing)
+  auto on_front = [&](std::size_t i) {
+    for(auto h : halfedges_around_face(halfedge(face_of[i], tm), tm))
+    {
+      const auto g = face(opposite(h, tm), tm);
+      if(g != GT::null_face() && region[get(fim, g)] == no_region) return true;
+    }
+    return false;
+  };
   for(std::size_t i = 0; i < region.size(); ++i)
-    if(region[i] != no_region) queue.emplace(key(i), order++, i);
+    if(region[i] != no_region && on_front(i)) queue.emplace(key(i), order++, i);
   while(!queue.empty())
   {
     const std::size_t i = std::get<2>(queue.top());

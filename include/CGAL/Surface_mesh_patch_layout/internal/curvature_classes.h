@@ -19,20 +19,25 @@ namespace CGAL {
 namespace Surface_mesh_patch_layout {
 namespace internal {
 
-// Value below which the area-weighted share `q` of `values` lies.
+// Value below which the area-weighted share `q` of `values` lies: a quickselect that
+// keeps the side holding the share (linear on average, no sort).
 inline double weighted_quantile(std::vector<std::pair<double, double>> value_weight, double q)
 {
   if(value_weight.empty()) return 0;
-  std::sort(value_weight.begin(), value_weight.end());
   double total = 0;
   for(const auto& vw : value_weight) total += vw.second;
-  double acc = 0;
-  for(const auto& vw : value_weight)
+  double target = q * total; // weight still to pass, within [first, last)
+  auto first = value_weight.begin(), last = value_weight.end();
+  while(last - first > 1)
   {
-    acc += vw.second;
-    if(acc >= q * total) return vw.first;
+    auto middle = first + (last - first) / 2;
+    std::nth_element(first, middle, last);
+    double below = 0;
+    for(auto it = first; it != middle; ++it) below += it->second;
+    if(below >= target && middle != first) last = middle; // in the lower part
+    else { target -= below; first = middle; if(target <= first->second) return first->first; target -= first->second; ++first; }
   }
-  return value_weight.back().first;
+  return first != value_weight.end() ? first->first : value_weight.back().first;
 }
 
 // The separation() below which a mesh counts as noisy: on a clean CAD mesh the flat and
