@@ -149,9 +149,10 @@ std::unique_ptr<Part> load(const std::string& path)
   return p;
 }
 
-// with_memory: also measure the peak heap of one extra run
+// with_memory: also measure the peak heap of one extra run (every stage does: where the
+// peak of the whole pipeline comes from)
 template <class Stage>
-void register_stage(const std::string& stage, Part* p, Stage stage_fn, bool with_memory = false)
+void register_stage(const std::string& stage, Part* p, Stage stage_fn, bool with_memory = true)
 {
   benchmark::RegisterBenchmark((stage + "/" + p->name).c_str(), [p, stage_fn, with_memory](benchmark::State& state) {
     for(auto _ : state) stage_fn(*p);

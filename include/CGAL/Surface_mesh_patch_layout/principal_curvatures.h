@@ -306,7 +306,7 @@ double estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvat
     first[get(vim, v) + 1] = std::size_t(degree(v, tm));
   for(std::size_t i = 0; i < nv; ++i) first[i + 1] += first[i];
   std::vector<std::size_t> neighbor(first[nv]);
-  std::vector<Measure> measure(nv), next_measure(nv);
+  std::vector<Measure> measure(nv), next_measure; // the second one after the inputs are freed
   for(vertex_descriptor v : verts)
   {
     const std::size_t i = get(vim, v);
@@ -322,6 +322,18 @@ double estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvat
       m.area += norm(face_normal[get(fim, f)]) / 6.;
     }
   }
+  // the per-edge and per-face inputs are in the measures now: their memory goes back
+  // before the diffusion doubles the measures (the peak of the whole pipeline)
+  std::vector<double> face_area;
+  if(adapt_to_noise)
+  {
+    face_area.resize(num_faces(tm));
+    for(face_descriptor f : faces(tm)) face_area[get(fim, f)] = 0.5 * norm(face_normal[get(fim, f)]);
+  }
+  std::vector<Sym3>().swap(edge_measure);
+  std::vector<Vec3>().swap(face_normal);
+  std::vector<Vec3>().swap(point);
+  next_measure.resize(nv);
 
   // Lazy diffusion steps: x <- x / 2 + mean of the neighbours' x / 2.
   const double h = mean_edge_length(tm, vpm);
@@ -379,8 +391,7 @@ double estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvat
     // Noise raises the curvature of the flat faces towards that of the blends; the
     // diffusion goes on (the same steps as a larger radius) until the two classes of face
     // curvature are clearly apart again, or the radius reaches twice the default.
-    std::vector<double> face_area(num_faces(tm)), face_k(num_faces(tm));
-    for(face_descriptor f : faces(tm)) face_area[get(fim, f)] = 0.5 * norm(face_normal[get(fim, f)]);
+    std::vector<double> face_k(num_faces(tm));
     for(double factor = 1; ; factor *= 1.25)
     {
       used = std::min(radius * factor, 2 * radius);
