@@ -106,6 +106,7 @@ struct Part
   PL::Feature_graph<Mesh> graph;
   std::vector<PL::Feature_curve<Mesh, K::FT>> curves;
   PL::Patch_layout<Mesh, K::FT> layout;
+  Mesh work; // a copy of `mesh` for the stages that cut it
 };
 
 auto vmap(Part& p) { return boost::make_iterator_property_map(p.vertex_curv.begin(), get(boost::vertex_index, p.mesh)); }
@@ -151,17 +152,27 @@ std::unique_ptr<Part> load(const std::string& path)
 
 // with_memory: also measure the peak heap of one extra run (every stage does: where the
 // peak of the whole pipeline comes from)
-template <class Stage>
-void register_stage(const std::string& stage, Part* p, Stage stage_fn, bool with_memory = true)
+// `prepare` runs before each run of the stage, neither timed nor counted in its memory:
+// it gives the stages that change the mesh (the cut) a fresh copy of their input.
+struct No_preparation { void operator()(Part&) const {} };
+template <class Stage, class Prepare = No_preparation>
+void register_stage(const std::string& stage, Part* p, Stage stage_fn, bool with_memory = true, Prepare prepare = {})
 {
-  benchmark::RegisterBenchmark((stage + "/" + p->name).c_str(), [p, stage_fn, with_memory](benchmark::State& state) {
-    for(auto _ : state) stage_fn(*p);
+  benchmark::RegisterBenchmark((stage + "/" + p->name).c_str(), [p, stage_fn, with_memory, prepare](benchmark::State& state) {
+    for(auto _ : state)
+    {
+      state.PauseTiming();
+      prepare(*p);
+      state.ResumeTiming();
+      stage_fn(*p);
+    }
     const double n = double(p->mesh.number_of_faces());
     state.counters["triangles"] = n;
     state.counters["ns_per_triangle"] = benchmark::Counter(
       n * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
     if(with_memory)
     {
+      prepare(*p);
       const double bytes = double(heap::peak_of([&] { stage_fn(*p); }));
       state.counters["peak_bytes_per_triangle"] = bytes / n;
       state.counters["mesh_bytes_per_triangle"] = double(p->mesh_bytes) / n;
@@ -267,17 +278,19 @@ int main(int argc, char** argv)
       auto layout = PL::compute_patch_layout(q.mesh, q.graph, q.curves, CGAL::parameters::face_curvature_map(fmap(q)));
       benchmark::DoNotOptimize(layout.curves.data());
     });
+    const auto fresh_copy = [](Part& q) { q.work = q.mesh; };
     register_stage("7_split_along_patch_layout", p, [](Part& q) {
-      Mesh m = q.mesh;
+      Mesh& m = q.work;
       auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
       auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
       auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
       PL::split_along_patch_layout(m, q.graph, q.layout, patch, type, source);
       benchmark::DoNotOptimize(m.number_of_faces());
-    });
+    }, true, fresh_copy);
     register_stage("all_whole_pipeline", p, [](Part& q) {
-      // as the tool and the README run it: the face curvatures once, for every step
-      Mesh m = q.mesh;
+      // as the tool and the README run it: the face curvatures once, for every step; on
+      // the mesh it cuts (a fresh copy of the part, made outside the measurement)
+      Mesh& m = q.work;
       std::vector<PL::Principal_curvatures<K>> curvature(m.number_of_faces());
       const auto fcm = boost::make_iterator_property_map(curvature.begin(), get(boost::face_index, m));
       PL::estimate_face_principal_curvatures(m, fcm);
@@ -289,7 +302,7 @@ int main(int argc, char** argv)
       auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
       PL::split_along_patch_layout(m, g, layout, patch, type, source);
       benchmark::DoNotOptimize(m.number_of_faces());
-    }, true);
+    }, true, fresh_copy);
     register_stage("1-4_compute_feature_graph", p, [](Part& q) {
       std::vector<std::size_t> r(q.mesh.number_of_faces());
       auto g = PL::compute_feature_graph(q.mesh, rmap(r, q.mesh));
