@@ -113,7 +113,6 @@ public:
     make_corner_arcs();
     find_splits();
     refine_offset_nodes();
-    merge_crossed_offset_nodes();
     layout_.curves.clear();
     // offset curves: computed independently per (edge, side), then appended in order
     std::vector<std::pair<std::size_t, std::size_t>> jobs;
@@ -465,7 +464,6 @@ private:
       // a small fillet around a large one
 
       if(!reflex && radius < std::max(3 * mean_edge_, 1 / std::max(kappa_[e1], kappa_[e2]))) continue;
-      if(arc_passes_other_end(n, r, e1, start) || arc_passes_other_end(n, r, e2, end)) continue;
       auto make_node = [&](std::size_t e, const Vec3& p, face_descriptor near) {
         typename Layout::Offset_node o;
         o.node = n;
@@ -515,80 +513,6 @@ private:
     return graph_.edges[e].source_node == n ? t : pl.length() - t;
   }
 
-  // Two nodes joined by an edge shorter than the fillets around it (the short ridge of a
-  // hip roof): in a region beside that edge, the flat part ends before the edge's offset
-  // would begin, and the offset nodes of the two nodes pass each other along the edge.
-  // They are one offset node (paper §4.1: offset nodes may coincide), where the tangency
-  // lines of the region's other two edges at these nodes meet; the edge is not offset on
-  // that side.
-  void merge_crossed_offset_nodes()
-  {
-    bool merged = false;
-    for(std::size_t e = 0; e < graph_.edges.size(); ++e)
-    {
-      const auto& edge = graph_.edges[e];
-      if(edge.is_border() || edge.is_closed() || edge.source_node == edge.target_node) continue;
-      const std::size_t a = edge.source_node, b = edge.target_node;
-      for(std::size_t side = 0; side < 2; ++side)
-      {
-        const std::size_t r = side == 0 ? edge.left_region : edge.right_region;
-        if(is_split(a, r) || is_split(b, r) || corners_.count(std::make_pair(a, r)) || corners_.count(std::make_pair(b, r))) continue;
-        const std::size_t oa = offset_node_at(a, r, e), ob = offset_node_at(b, r, e);
-        if(oa == none || ob == none) continue;
-        if(oa != ob)
-        {
-          const double ta = distance_along_from(e, a, point(layout_.offset_nodes[oa].location));
-          const double tb = distance_along_from(e, a, point(layout_.offset_nodes[ob].location));
-          if(tb - ta >= mean_edge_) continue; // in order and apart: the edge is offset here
-          for(auto& entry : offset_node_of_) if(entry.second == ob) entry.second = oa;
-          merged = true;
-        }
-        place_shared_offset_node(oa, a, b, r, e);
-      }
-    }
-    if(merged) drop_unused_offset_nodes();
-  }
-
-  // The offset node shared by nodes a and b (joined by edge e) in region r: where the
-  // tangency lines of the other edges of r at a and at b meet, if they do near it.
-  void place_shared_offset_node(std::size_t o, std::size_t a, std::size_t b, std::size_t r, std::size_t e)
-  {
-    auto other_edge = [&](std::size_t n, std::pair<std::size_t, std::size_t>& out) {
-      const auto bounding = bounding_edges(n, r);
-      if(bounding.size() != 2) return false;
-      out = bounding[0].first == e ? bounding[1] : bounding[0];
-      return out.first != e;
-    };
-    std::pair<std::size_t, std::size_t> ea, eb;
-    if(!other_edge(a, ea) || !other_edge(b, eb)) return;
-    Vec3 o1, d1, o2, d2;
-    if(!tangency_line_near(ea.first, ea.second, a, o1, d1) || !tangency_line_near(eb.first, eb.second, b, o2, d2)) return;
-    const double c = dot(d1, d2);
-    if(std::abs(c) > std::cos(10 * M_PI / 180)) return;
-    const Vec3 w = o1 - o2;
-    const double den = 1 - c * c, p = dot(d1, w), q = dot(d2, w);
-    const Vec3 x1 = o1 + d1 * ((c * q - p) / den), x2 = o2 + d2 * ((q - c * p) / den);
-    if(distance(x1, x2) > 2 * mean_edge_) return; // the lines do not meet
-    auto& node = layout_.offset_nodes[o];
-    const Vec3 meet = (x1 + x2) * 0.5;
-    if(distance(meet, point(node.location)) > 5 * mean_edge_) return;
-    const Face_location l = projection_.project(meet, node.location.first);
-    if(region_of(l.first) == r) node.location = l;
-  }
-
-  // Whether the end of an arc at node n on edge e (point x) lies as far along e as the
-  // offset node at the other end of e in region r, or within an edge length of it: the
-  // edge is too short for the arc (the short ridge of a hip roof).
-  bool arc_passes_other_end(std::size_t n, std::size_t r, std::size_t e, const Vec3& x) const
-  {
-    const auto& edge = graph_.edges[e];
-    const std::size_t m = edge.source_node == n ? edge.target_node : edge.source_node;
-    if(m == n) return false;
-    const std::size_t o = offset_node_at(m, r, e);
-    if(o == none) return false;
-    return distance_along_from(e, n, x) > distance_along_from(e, n, point(layout_.offset_nodes[o].location)) - mean_edge_;
-  }
-
   bool fit_corner_arc_at(std::size_t n, std::size_t r, std::size_t e1, std::size_t s1, std::size_t e2, std::size_t s2,
                          Vec3& start, Vec3& end, double& radius, std::vector<Face_location>& locations) const
   {
@@ -623,9 +547,6 @@ private:
       // the arc must end before the part of the lines they were fitted to; else fit
       // them further out once more
       const double a1 = distance_along_from(e1, n, arc.start) / rad1, a2 = distance_along_from(e2, n, arc.end) / rad2;
-      // each end beside its own fillet, not behind the node (an arc bent around a short
-      // edge to the next corner)
-      if(a1 * rad1 < mean_edge_ || a2 * rad2 < mean_edge_) return false;
       if(a1 > from1 || a2 > from2)
       {
         from1 = std::max(from1, a1 + 1);
