@@ -661,26 +661,27 @@ private:
     {
       const std::size_t n = p.size();
       if(n == 1) return {p[0], Vec3()};
-      const double L = length();
-      if(closed) { t = std::fmod(t, L); if(t < 0) t += L; }
-      t = std::max(0., std::min(L, t));
-      std::size_t k = std::size_t(std::upper_bound(s.begin(), s.end(), t) - s.begin());
-      k = std::min(std::max<std::size_t>(k, 1), s.size() - 1);
-      const Vec3& a = p[(k - 1) % n];
-      const Vec3& b = p[k % n];
-      const double seg = s[k] - s[k - 1];
-      const double u = seg > 0 ? (t - s[k - 1]) / seg : 0.;
+      t = wrapped(t);
+      const std::size_t i = index_at(t);
+      const Vec3& a = p[i];
+      const Vec3& b = p[(i + 1) % n];
+      const double seg = s[i + 1] - s[i];
+      const double u = seg > 0 ? (t - s[i]) / seg : 0.;
       return {a * (1 - u) + b * u, normalized(b - a)};
+    }
+    // t brought into [0, length]: around a loop, clamped on an open curve
+    double wrapped(double t) const
+    {
+      const double L = length();
+      if(closed && L > 0) { t = std::fmod(t, L); if(t < 0) t += L; }
+      return std::max(0., std::min(L, t));
     }
     // the index of the point that starts the segment at arc length t
     std::size_t index_at(double t) const
     {
-      const double L = length();
-      if(p.size() < 2 || !(L > 0)) return 0;
-      if(closed) { t = std::fmod(t, L); if(t < 0) t += L; }
-      t = std::max(0., std::min(L, t));
-      const std::size_t k = std::size_t(std::upper_bound(s.begin(), s.end(), t) - s.begin());
-      return (std::min(std::max<std::size_t>(k, 1), s.size() - 1) - 1) % p.size();
+      if(s.size() < 2) return 0;
+      const std::size_t k = std::size_t(std::upper_bound(s.begin(), s.end(), wrapped(t)) - s.begin());
+      return std::min(std::max<std::size_t>(k, 1), s.size() - 1) - 1;
     }
     double closest(const Vec3& q) const { return closest_with_distance(q).first; }
     double distance_to(const Vec3& q) const { return closest_with_distance(q).second; }

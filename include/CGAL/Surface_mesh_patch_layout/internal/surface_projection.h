@@ -125,15 +125,7 @@ public:
     return l;
   }
 
-  Face_location at_vertex(vertex_descriptor v) const
-  {
-    return CGAL::Polygon_mesh_processing::locate_vertex<FT>(v, tm_);
-  }
-
   Vec3 point(const Face_location& loc) const { return geometry_.point(loc); }
-
-  const TriangleMesh& mesh() const { return tm_; }
-  VertexPointMap vertex_point_map() const { return vpm_; }
 
 private:
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> Primitive;
