@@ -73,7 +73,12 @@ struct Fillets
   {
     std::map<int, K::Vector_3> plane_normal;
     for(face_descriptor f : p.mesh.faces())
-      if(p.brep_class[f] == cad::PLANE) plane_normal[p.surface[f]] = plane_normal[p.surface[f]] + PMP::compute_face_normal(f, p.mesh);
+      if(p.brep_class[f] == cad::PLANE)
+      {
+        // (a default-constructed Vector_3 is uninitialised: start the sum from zero)
+        auto it = plane_normal.emplace(p.surface[f], K::Vector_3(0, 0, 0)).first;
+        it->second = it->second + PMP::compute_face_normal(f, p.mesh);
+      }
     std::map<int, std::set<int>> planes;
     for(auto h : p.mesh.halfedges())
     {

@@ -332,7 +332,7 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
                                     get_const_property_map(CGAL::vertex_point, tm));
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const internal::Flat_parts flat = internal::flat_parts(tm, vpm, fim, np, "compute_feature_graph");
-  const std::vector<internal::Principal_frame>& curv = flat.curvature;
+  const std::vector<internal::Stored_frame>& curv = flat.curvature;
   const std::vector<double>& area = flat.area;
   const double tau = flat.tau;
   std::vector<std::size_t> label = flat.label;

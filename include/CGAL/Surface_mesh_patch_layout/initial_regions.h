@@ -66,10 +66,10 @@ std::vector<Vec3> face_centroids(const TriangleMesh& tm, VertexPointMap vpm, Fac
 // (nothing is flat) when the curvature does not split into two classes far apart, a
 // factor of at least 4 between their means (a sphere, a torus), and a threshold above
 // every curvature when the part is flat everywhere.
-inline double otsu_flatness_threshold(const std::vector<Principal_frame>& curv, const std::vector<double>& area,
+inline double otsu_flatness_threshold(const std::vector<Stored_frame>& curv, const std::vector<double>& area,
                                       double mean_edge)
 {
-  std::vector<double> abs_k(curv.size());
+  std::vector<float> abs_k(curv.size());
   for(std::size_t i = 0; i < curv.size(); ++i) abs_k[i] = std::abs(curv[i].k_max);
   const Curvature_classes classes = split_curvature_classes(abs_k, area, mean_edge);
   if(classes.flat_everywhere) return std::numeric_limits<double>::infinity();
@@ -80,7 +80,7 @@ inline double otsu_flatness_threshold(const std::vector<Principal_frame>& curv, 
 // Labels the connected components of the flat faces (|k_max| < tau, adjacent across
 // edges); components of area below `min_area` are noise and get `no_region`.
 template <class TriangleMesh, class FaceIndexMap>
-std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Principal_frame>& curv,
+std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Stored_frame>& curv,
                                   const std::vector<double>& area, double tau, double min_area,
                                   std::vector<std::size_t>& label)
 {
@@ -126,7 +126,7 @@ std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, cons
 // thresholds it used, and the initial region of every face (by face index).
 struct Flat_parts
 {
-  std::vector<Principal_frame> curvature;
+  std::vector<Stored_frame> curvature;
   std::vector<double> area;
   double mean_edge = 0, tau = 0, min_area = 0;
   std::vector<std::size_t> label;

@@ -11,6 +11,8 @@
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/normal_cycle_diffusion.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
@@ -63,51 +65,6 @@ struct Principal_curvatures
 
 namespace internal {
 
-// Symmetric 3x3 tensor, upper triangle.
-struct Sym3
-{
-  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  void add_outer(const Vec3& u, double w)
-  {
-    xx += w * u.x * u.x; xy += w * u.x * u.y; xz += w * u.x * u.z;
-    yy += w * u.y * u.y; yz += w * u.y * u.z; zz += w * u.z * u.z;
-  }
-  void add(const Sym3& o, double w)
-  {
-    xx += w * o.xx; xy += w * o.xy; xz += w * o.xz; yy += w * o.yy; yz += w * o.yz; zz += w * o.zz;
-  }
-  Vec3 apply(const Vec3& u) const
-  {
-    return Vec3(xx * u.x + xy * u.y + xz * u.z, xy * u.x + yy * u.y + yz * u.z, xz * u.x + yz * u.y + zz * u.z);
-  }
-};
-
-struct Principal_frame
-{
-  double k_max = 0, k_min = 0;
-  Vec3 d_max, d_min;
-};
-
-// Eigen-decomposition of the tensor restricted to the tangent plane of unit normal `n`.
-// For the normal-cycle tensor, the eigenvector of the eigenvalue of largest magnitude
-// is the direction of *minimal* curvature (edges along it bend most), and that
-// eigenvalue is k_max.
-inline Principal_frame principal_frame_of_normal_cycle_tensor(const Sym3& T, const Vec3& n)
-{
-  const Vec3 t1 = any_orthogonal(n), t2 = cross(n, t1);
-  const Vec3 Tt1 = T.apply(t1), Tt2 = T.apply(t2);
-  const double a = dot(t1, Tt1), b = dot(t1, Tt2), d = dot(t2, Tt2);
-  const double mean = 0.5 * (a + d), radius = std::sqrt(0.25 * (a - d) * (a - d) + b * b);
-  const double theta = 0.5 * std::atan2(2 * b, a - d);
-  const Vec3 e1 = t1 * std::cos(theta) + t2 * std::sin(theta); // eigenvalue mean + radius
-  const Vec3 e2 = cross(n, e1);                                 // eigenvalue mean - radius
-  const double l1 = mean + radius, l2 = mean - radius;
-  Principal_frame f;
-  if(std::abs(l1) >= std::abs(l2)) { f.k_max = l1; f.d_min = e1; f.k_min = l2; f.d_max = e2; }
-  else                             { f.k_max = l2; f.d_min = e2; f.k_min = l1; f.d_max = e1; }
-  return f;
-}
-
 template <class GT>
 Principal_curvatures<GT> to_principal_curvatures(const Principal_frame& f)
 {
@@ -129,6 +86,98 @@ Principal_frame to_principal_frame(const Principal_curvatures<GT>& c)
   f.d_max = Vec3::from(c.d_max);
   f.d_min = Vec3::from(c.d_min);
   return f;
+}
+
+// A read-write property map over frames stored in float, by the index of its keys
+// (vertices or faces): it reads and writes them as the kernel's type.
+template <class GT, class IndexMap>
+struct Stored_frame_map
+{
+  typedef typename boost::property_traits<IndexMap>::key_type key_type;
+  typedef Principal_curvatures<GT> value_type;
+  typedef value_type reference;
+  typedef boost::read_write_property_map_tag category;
+  std::vector<Stored_frame>* frames;
+  IndexMap index;
+  friend value_type get(const Stored_frame_map& m, key_type k)
+  { return to_principal_curvatures<GT>((*m.frames)[get(m.index, k)].frame()); }
+  friend void put(const Stored_frame_map& m, key_type k, const value_type& c)
+  { (*m.frames)[get(m.index, k)] = to_principal_frame(c); }
+};
+
+// The diffusion of estimate_vertex_principal_curvatures() with its named parameters;
+// `emit(diffusion)` reads the result (frames by diffusion position). Returns the radius used.
+template <class TriangleMesh, class NamedParameters, class Emit>
+double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& np, const char* where, Emit emit)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  check_input_mesh(tm, vpm, where);
+  const bool adapt_to_noise = parameters::is_default_parameter<NamedParameters, internal_np::ball_radius_t>::value;
+  const double h = mean_edge_length(tm, vpm);
+  const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius), 2. * h);
+  if(!(radius > 0) || !std::isfinite(radius))
+    throw Invalid_input(std::string(where) + ": ball_radius must be positive and finite");
+
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  Normal_cycle_diffusion<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>> diffusion(tm, vpm, vim);
+  auto steps_for = [&](double r) { return std::max<std::size_t>(1, std::size_t(std::lround((r / h) * (r / h)))); };
+
+  double used = radius;
+  if(adapt_to_noise)
+  {
+    // Noise raises the curvature of the flat faces towards that of the blends; the
+    // diffusion goes on (the same steps as a larger radius) until the two classes of face
+    // curvature are clearly apart again, or the radius reaches twice the default.
+    const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+    std::vector<float> face_area(num_faces(tm));
+    for(auto f : faces(tm))
+    {
+      const auto hf = halfedge(f, tm);
+      const Vec3 a = Vec3::from(get(vpm, source(hf, tm))), b = Vec3::from(get(vpm, target(hf, tm))),
+                 c = Vec3::from(get(vpm, target(next(hf, tm), tm)));
+      face_area[get(fim, f)] = float(0.5 * norm(cross(b - a, c - a)));
+    }
+    for(double factor = 1.25; ; factor *= 1.25)
+    {
+      diffusion.template diffuse_until<Concurrency_tag>(steps_for(used));
+      if(used >= 2 * radius) break;
+      // (allocated between the diffusion steps, which need twice the measures)
+      std::vector<float> face_k(num_faces(tm));
+      {
+        std::vector<std::array<float, 2>> vertex_k(diffusion.size());
+        parallel_for<Concurrency_tag>(diffusion.size(), [&](std::size_t i) {
+          const Principal_frame frame = diffusion.frame(i);
+          vertex_k[i] = {float(frame.k_max), float(frame.k_min)};
+        });
+        for(auto f : faces(tm))
+        {
+          const auto hf = halfedge(f, tm);
+          double k1 = 0, k2 = 0;
+          for(const auto v : {source(hf, tm), target(hf, tm), target(next(hf, tm), tm)})
+          {
+            k1 += vertex_k[diffusion.position(v)][0] / 3.;
+            k2 += vertex_k[diffusion.position(v)][1] / 3.;
+          }
+          face_k[get(fim, f)] = float(std::max(std::abs(k1), std::abs(k2)));
+        }
+      }
+      // one class only (a sphere, a torus: nothing to tell apart), or two clearly apart
+      const double separation = split_curvature_classes(face_k, face_area, h).separation();
+      if(separation < single_class_separation || separation >= noise_free_separation) break;
+      used = std::min(radius * factor, 2 * radius);
+    }
+  }
+  else
+    diffusion.template diffuse_until<Concurrency_tag>(steps_for(radius));
+  emit(diffusion);
+  return used;
 }
 
 } // namespace internal
@@ -236,188 +285,12 @@ template <class TriangleMesh, class VertexCurvatureMap,
 double estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvatureMap vcm,
                                           const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  using namespace internal;
-
-  typedef boost::graph_traits<TriangleMesh> Graph_traits;
-  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
-  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
-  typedef typename Graph_traits::face_descriptor face_descriptor;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
-
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
-  check_input_mesh(tm, vpm, "estimate_vertex_principal_curvatures");
-  const bool adapt_to_noise = parameters::is_default_parameter<NamedParameters, internal_np::ball_radius_t>::value;
-  const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius),
-                                         default_curvature_ball_radius(tm, np));
-  if(!(radius > 0) || !std::isfinite(radius))
-    throw Invalid_input("estimate_vertex_principal_curvatures: ball_radius must be positive and finite");
-
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
-  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-
-  const std::vector<vertex_descriptor> verts(vertices(tm).begin(), vertices(tm).end());
-  const std::size_t nv = verts.size();
-  std::vector<Vec3> point(nv);
-  for(vertex_descriptor v : verts)
-    point[get(vim, v)] = Vec3::from(get(vpm, v));
-
-  std::vector<Vec3> face_normal(num_faces(tm)); // area-weighted: |n| = 2 * area
-  for(face_descriptor f : faces(tm))
-  {
-    const halfedge_descriptor h = halfedge(f, tm);
-    const Vec3& a = point[get(vim, source(h, tm))];
-    const Vec3& b = point[get(vim, target(h, tm))];
-    const Vec3& c = point[get(vim, target(next(h, tm), tm))];
-    face_normal[get(fim, f)] = cross(b - a, c - a);
-  }
-
-  // The measure of each edge, beta(e) |e| e e^T.
-  std::vector<Sym3> edge_measure(num_edges(tm));
-  for(auto e : edges(tm))
-  {
-    const halfedge_descriptor h = halfedge(e, tm);
-    const face_descriptor f1 = face(h, tm), f2 = face(opposite(h, tm), tm);
-    if(f1 == Graph_traits::null_face() || f2 == Graph_traits::null_face()) continue; // border: 0
-    const Vec3 d = point[get(vim, target(h, tm))] - point[get(vim, source(h, tm))];
-    const double len = norm(d);
-    if(len == 0) continue;
-    const Vec3 n1 = normalized(face_normal[get(fim, f1)]), n2 = normalized(face_normal[get(fim, f2)]);
-    const Vec3 u = d / len;
-    const double beta = std::atan2(dot(cross(n1, n2), u), dot(n1, n2));
-    edge_measure[get(eim, e)].add_outer(u, beta * len);
-  }
-
-  // Vertex neighbourhoods as index lists (compressed rows), and the starting measures:
-  // half of each incident edge, a third of each incident face.
-  struct Measure
-  {
-    Sym3 tensor;
-    Vec3 normal; // area-weighted
-    double area = 0;
-  };
-  std::vector<std::size_t> first(nv + 1, 0); // neighbours of vertex i: neighbor[first[i] .. first[i+1])
-  for(vertex_descriptor v : verts)
-    first[get(vim, v) + 1] = std::size_t(degree(v, tm));
-  for(std::size_t i = 0; i < nv; ++i) first[i + 1] += first[i];
-  std::vector<std::size_t> neighbor(first[nv]);
-  std::vector<Measure> measure(nv), next_measure; // the second one after the inputs are freed
-  for(vertex_descriptor v : verts)
-  {
-    const std::size_t i = get(vim, v);
-    std::size_t k = first[i];
-    Measure& m = measure[i];
-    for(halfedge_descriptor h : halfedges_around_source(v, tm))
-    {
-      neighbor[k++] = get(vim, target(h, tm));
-      m.tensor.add(edge_measure[get(eim, edge(h, tm))], 0.5);
-      const face_descriptor f = face(h, tm);
-      if(f == Graph_traits::null_face()) continue;
-      m.normal += face_normal[get(fim, f)] / 3.;
-      m.area += norm(face_normal[get(fim, f)]) / 6.;
-    }
-  }
-  // the per-edge and per-face inputs are in the measures now: their memory goes back
-  // before the diffusion doubles the measures (the peak of the whole pipeline)
-  std::vector<double> face_area;
-  if(adapt_to_noise)
-  {
-    face_area.resize(num_faces(tm));
-    for(face_descriptor f : faces(tm)) face_area[get(fim, f)] = 0.5 * norm(face_normal[get(fim, f)]);
-  }
-  std::vector<Sym3>().swap(edge_measure);
-  std::vector<Vec3>().swap(face_normal);
-  std::vector<Vec3>().swap(point);
-  next_measure.resize(nv);
-
-  // Lazy diffusion steps: x <- x / 2 + mean of the neighbours' x / 2.
-  const double h = mean_edge_length(tm, vpm);
-  auto steps_for = [&](double r) { return std::max<std::size_t>(1, std::size_t(std::lround((r / h) * (r / h)))); };
-  std::size_t done = 0;
-  auto diffuse_until = [&](std::size_t steps) {
-    for(; done < steps; ++done)
-    {
-      parallel_for<Concurrency_tag>(nv, [&](std::size_t i)
-      {
-        Measure sum;
-        for(std::size_t k = first[i]; k < first[i + 1]; ++k)
-        {
-          const Measure& o = measure[neighbor[k]];
-          sum.tensor.add(o.tensor, 1.);
-          sum.normal += o.normal;
-          sum.area += o.area;
-        }
-        const std::size_t degree = first[i + 1] - first[i];
-        const double w = degree > 0 ? 0.5 / double(degree) : 0.;
-        const double self = degree > 0 ? 0.5 : 1.;
-        Measure& out = next_measure[i];
-        out.tensor = Sym3();
-        out.tensor.add(measure[i].tensor, self);
-        out.tensor.add(sum.tensor, w);
-        out.normal = measure[i].normal * self + sum.normal * w;
-        out.area = measure[i].area * self + sum.area * w;
-      });
-      measure.swap(next_measure);
-    }
-  };
-
-  std::vector<Principal_frame> result(nv);
-  auto compute_frames = [&] {
-    parallel_for<Concurrency_tag>(nv, [&](std::size_t i)
-    {
-      const Measure& m = measure[i];
-      Vec3 n = normalized(m.normal);
-      if(squared_norm(n) == 0) n = Vec3(0, 0, 1); // degenerate (zero-area) neighbourhood
-      Principal_frame frame = principal_frame_of_normal_cycle_tensor(m.tensor, n);
-      if(m.area > 0) { frame.k_max /= m.area; frame.k_min /= m.area; }
-      else           { frame.k_max = 0; frame.k_min = 0; }
-      result[i] = frame;
-    });
-  };
-
-  double used = radius;
-  if(!adapt_to_noise)
-  {
-    diffuse_until(steps_for(radius));
-    compute_frames();
-  }
-  else
-  {
-    // Noise raises the curvature of the flat faces towards that of the blends; the
-    // diffusion goes on (the same steps as a larger radius) until the two classes of face
-    // curvature are clearly apart again, or the radius reaches twice the default.
-    std::vector<double> face_k(num_faces(tm));
-    for(double factor = 1; ; factor *= 1.25)
-    {
-      used = std::min(radius * factor, 2 * radius);
-      diffuse_until(steps_for(used));
-      compute_frames();
-      if(used >= 2 * radius) break;
-      for(face_descriptor f : faces(tm))
-      {
-        const halfedge_descriptor hf = halfedge(f, tm);
-        double k1 = 0, k2 = 0;
-        for(const vertex_descriptor v : {source(hf, tm), target(hf, tm), target(next(hf, tm), tm)})
-        {
-          k1 += result[get(vim, v)].k_max / 3.;
-          k2 += result[get(vim, v)].k_min / 3.;
-        }
-        face_k[get(fim, f)] = std::max(std::abs(k1), std::abs(k2));
-      }
-      // one class only (a sphere, a torus: nothing to tell apart), or two clearly apart
-      const double separation = split_curvature_classes(face_k, face_area, h).separation();
-      if(separation < single_class_separation || separation >= noise_free_separation) break;
-    }
-  }
-
-  for(vertex_descriptor v : verts)
-    put(vcm, v, to_principal_curvatures<GT>(result[get(vim, v)]));
-  return used;
+  return internal::diffuse_vertex_curvatures(tm, np, "estimate_vertex_principal_curvatures",
+                                             [&](const auto& diffusion) {
+    for(std::size_t i = 0; i < diffusion.size(); ++i)
+      put(vcm, diffusion.vertex(i), internal::to_principal_curvatures<GT>(diffusion.frame(i)));
+  });
 }
 
 /*!
@@ -509,10 +382,16 @@ double estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureM
 {
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  std::vector<Principal_curvatures<GT>> storage(num_vertices(tm));
-  const auto map = boost::make_iterator_property_map(storage.begin(), vim);
-  const double radius = estimate_vertex_principal_curvatures(tm, map, np);
-  average_principal_curvatures_per_face(tm, map, fcm, np);
+  // the vertex frames in float, read through a map that gives them as the kernel's type
+  // (allocated once the diffusion steps are done: they need twice the measures)
+  std::vector<internal::Stored_frame> frame;
+  const double radius = internal::diffuse_vertex_curvatures(tm, np, "estimate_face_principal_curvatures",
+                                                            [&](const auto& diffusion) {
+    frame.resize(num_vertices(tm));
+    for(std::size_t i = 0; i < diffusion.size(); ++i) frame[get(vim, diffusion.vertex(i))] = diffusion.frame(i);
+  });
+  average_principal_curvatures_per_face(tm, internal::Stored_frame_map<GT, std::decay_t<decltype(vim)>>{&frame, vim},
+                                        fcm, np);
   return radius;
 }
 

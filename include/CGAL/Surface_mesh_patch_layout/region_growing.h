@@ -39,7 +39,7 @@ namespace internal {
 // area-weighted median |k_max|). On a fillet |k_max - k_min| is about its curvature,
 // on a spherical node blend it is near zero: half the typical blend curvature separates
 // them at any scale.
-inline double median_stability_threshold(const std::vector<Principal_frame>& curv, const std::vector<double>& area,
+inline double median_stability_threshold(const std::vector<Stored_frame>& curv, const std::vector<double>& area,
                                          const std::vector<std::size_t>& initial)
 {
   std::vector<std::pair<double, double>> values;
@@ -53,7 +53,7 @@ inline double median_stability_threshold(const std::vector<Principal_frame>& cur
 // face turns into a fillet, its directions do not matter, and calling it unstable
 // would lay a band of unstable faces around every initial region, along which the
 // second stage would let one region run around the others.
-inline Face_kind face_kind(const Principal_frame& c, double t)
+inline Face_kind face_kind(const Stored_frame& c, double t)
 {
   return (std::abs(c.k_max - c.k_min) < t && std::abs(c.k_max) >= t) ? Face_kind::UNSTABLE : Face_kind::STABLE;
 }
@@ -115,7 +115,7 @@ void grow_stage(const TriangleMesh& tm, FaceIndexMap fim,
 //    per connected set, with no initial faces.
 // Returns the number of regions.
 template <class TriangleMesh, class FaceIndexMap>
-std::size_t grow_regions_impl(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Principal_frame>& curv,
+std::size_t grow_regions_impl(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Stored_frame>& curv,
                               const std::vector<double>& area, const std::vector<Vec3>& centroid,
                               std::size_t n_initial, double t,
                               std::vector<std::size_t>& region, std::vector<Face_kind>* kinds = nullptr)
@@ -234,7 +234,7 @@ std::size_t grow_regions(const TriangleMesh& tm, FaceRegionMap region,
                                     get_const_property_map(CGAL::vertex_point, tm));
   internal::check_input_mesh(tm, vpm, "grow_regions");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const std::vector<internal::Principal_frame> curv = internal::face_curvatures_of(tm, np);
+  const std::vector<internal::Stored_frame> curv = internal::face_curvatures_of(tm, np);
   std::vector<std::size_t> label(num_faces(tm));
   std::size_t n_initial = 0;
   for(auto f : faces(tm))

@@ -68,13 +68,14 @@ struct Curvature_classes
 // sharpest curvature (the 99th area percentile), so exact zeros do not dominate. The
 // distribution is binned finely (a few thousandths of a factor e per bin), so the split
 // costs two passes over the faces instead of a sort.
-inline Curvature_classes split_curvature_classes(const std::vector<double>& abs_k, const std::vector<double>& area,
-                                                 double mean_edge)
+// (`float` or `double` values: the curvature estimation keeps its per-face data in float)
+template <class K, class A>
+Curvature_classes split_curvature_classes(const std::vector<K>& abs_k, const std::vector<A>& area, double mean_edge)
 {
   Curvature_classes out;
   const std::size_t bins = 4096;
   double largest = 0, total = 0;
-  for(std::size_t i = 0; i < abs_k.size(); ++i) { largest = std::max(largest, abs_k[i]); total += area[i]; }
+  for(std::size_t i = 0; i < abs_k.size(); ++i) { largest = std::max(largest, double(abs_k[i])); total += area[i]; }
   if(!(largest > 1e-6 / mean_edge) || !(total > 0)) { out.flat_everywhere = true; return out; }
   // the sharpest curvature: the 99th area percentile, from a histogram over 12 decades
   const double top = std::log(largest), span = 12 * std::log(10.);

@@ -16,18 +16,18 @@ namespace CGAL {
 namespace Surface_mesh_patch_layout {
 namespace internal {
 
-// The face curvatures the stages of the feature graph work on, as plain frames indexed
-// by face index: read from the caller's `face_curvature_map` when given, computed on
+// The face curvatures the stages of the feature graph work on, as frames stored in float
+// (half the memory of the caller's map) indexed by face index: read from the caller's `face_curvature_map` when given, computed on
 // the fly otherwise (with the curvature named parameters of `np`).
 template <class TriangleMesh, class NamedParameters>
-std::vector<Principal_frame> face_curvatures_of(const TriangleMesh& tm, const NamedParameters& np)
+std::vector<Stored_frame> face_curvatures_of(const TriangleMesh& tm, const NamedParameters& np)
 {
   using parameters::get_parameter;
   using parameters::is_default_parameter;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
 
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  std::vector<Principal_frame> frames(num_faces(tm));
+  std::vector<Stored_frame> frames(num_faces(tm));
   if constexpr(!is_default_parameter<NamedParameters, internal_np::face_curvature_map_t>::value)
   {
     const auto fcm = get_parameter(np, internal_np::face_curvature_map);
@@ -36,12 +36,9 @@ std::vector<Principal_frame> face_curvatures_of(const TriangleMesh& tm, const Na
   }
   else
   {
-    std::vector<Principal_curvatures<GT>> storage(num_faces(tm));
-    estimate_face_principal_curvatures(tm, boost::make_iterator_property_map(storage.begin(), fim), np);
-    for(std::size_t i = 0; i < storage.size(); ++i)
-      frames[i] = to_principal_frame(storage[i]);
+    estimate_face_principal_curvatures(tm, Stored_frame_map<GT, std::decay_t<decltype(fim)>>{&frames, fim}, np);
   }
-  for(const Principal_frame& c : frames)
+  for(const Stored_frame& c : frames)
     if(!std::isfinite(c.k_max) || !std::isfinite(c.k_min))
       throw Invalid_input("feature graph: a face curvature is not finite");
   return frames;

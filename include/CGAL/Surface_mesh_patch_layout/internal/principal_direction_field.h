@@ -39,7 +39,7 @@ public:
 
   template <class VertexPointMap, class FaceIndexMap>
   Principal_direction_field(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
-                            const std::vector<Principal_frame>& face_curvature)
+                            const std::vector<Stored_frame>& face_curvature)
     : tm_(tm), vim_(vim), tensor_(num_vertices(tm)), normal_(num_vertices(tm)), cylindricity_(num_vertices(tm), 0.),
       curvature_(num_vertices(tm), 0.), weight_(num_vertices(tm), 0.)
   {
@@ -50,7 +50,7 @@ public:
                  c = Vec3::from(get(vpm, target(next(h, tm), tm)));
       const Vec3 n = cross(b - a, c - a); // |n| = 2 area
       const double area = 0.5 * norm(n);
-      const Principal_frame& k = face_curvature[get(fim, f)];
+      const Principal_frame k = face_curvature[get(fim, f)].frame();
       const Vec3 d_min = normalized(k.d_min), d_max = normalized(k.d_max);
       for(auto v : vertices_around_face(h, tm))
       {
