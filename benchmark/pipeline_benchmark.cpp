@@ -297,6 +297,7 @@ int main(int argc, char** argv)
       std::vector<std::size_t> r(m.number_of_faces());
       auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm));
       auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm));
+      std::vector<PL::Principal_curvatures<K>>().swap(curvature); // the cut needs no curvatures
       auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
       auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
       auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;

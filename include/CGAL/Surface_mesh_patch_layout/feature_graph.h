@@ -331,13 +331,15 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const internal::Flat_parts flat = internal::flat_parts(tm, vpm, fim, np, "compute_feature_graph");
-  const std::vector<internal::Stored_frame>& curv = flat.curvature;
-  const std::vector<double>& area = flat.area;
+  internal::Flat_parts flat = internal::flat_parts(tm, vpm, fim, np, "compute_feature_graph");
+  const std::vector<internal::Face_k>& curv = flat.curvature;
+  const std::vector<float>& area = flat.area;
   const double tau = flat.tau;
-  std::vector<std::size_t> label = flat.label;
+  // growing keeps the labels of the initial faces: one bit tells them apart afterwards
+  std::vector<bool> initial(flat.label.size());
+  for(std::size_t i = 0; i < initial.size(); ++i) initial[i] = flat.label[i] != no_region;
+  std::vector<std::size_t> label = std::move(flat.label);
   const std::size_t n_initial = flat.count;
-  const std::vector<std::size_t>& initial = flat.label;
   const double t = choose_parameter(get_parameter(np, internal_np::stability_threshold),
                                     internal::median_stability_threshold(curv, area, label));
   const std::size_t n = internal::grow_regions_impl(tm, fim, curv, area, internal::face_centroids(tm, vpm, fim),
@@ -349,7 +351,7 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   for(auto f : faces(tm))
   {
     const std::size_t i = get(fim, f);
-    if(initial[i] != no_region) graph.regions[initial[i]].initial_faces.push_back(f);
+    if(initial[i]) graph.regions[label[i]].initial_faces.push_back(f);
     put(region, f, label[i]);
   }
   return graph;

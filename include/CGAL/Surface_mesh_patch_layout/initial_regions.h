@@ -35,23 +35,23 @@ constexpr std::size_t no_region = (std::numeric_limits<std::size_t>::max)();
 namespace internal {
 
 template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
-std::vector<double> face_areas(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
+std::vector<float> face_areas(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
 {
-  std::vector<double> area(num_faces(tm));
+  std::vector<float> area(num_faces(tm));
   for(auto f : faces(tm))
   {
     const auto h = halfedge(f, tm);
     const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
                c = Vec3::from(get(vpm, target(next(h, tm), tm)));
-    area[get(fim, f)] = 0.5 * norm(cross(b - a, c - a));
+    area[get(fim, f)] = float(0.5 * norm(cross(b - a, c - a)));
   }
   return area;
 }
 
 template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
-std::vector<Vec3> face_centroids(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
+std::vector<Vec3f> face_centroids(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
 {
-  std::vector<Vec3> c(num_faces(tm));
+  std::vector<Vec3f> c(num_faces(tm));
   for(auto f : faces(tm))
   {
     const auto h = halfedge(f, tm);
@@ -66,7 +66,7 @@ std::vector<Vec3> face_centroids(const TriangleMesh& tm, VertexPointMap vpm, Fac
 // (nothing is flat) when the curvature does not split into two classes far apart, a
 // factor of at least 4 between their means (a sphere, a torus), and a threshold above
 // every curvature when the part is flat everywhere.
-inline double otsu_flatness_threshold(const std::vector<Stored_frame>& curv, const std::vector<double>& area,
+inline double otsu_flatness_threshold(const std::vector<Face_k>& curv, const std::vector<float>& area,
                                       double mean_edge)
 {
   std::vector<float> abs_k(curv.size());
@@ -80,8 +80,8 @@ inline double otsu_flatness_threshold(const std::vector<Stored_frame>& curv, con
 // Labels the connected components of the flat faces (|k_max| < tau, adjacent across
 // edges); components of area below `min_area` are noise and get `no_region`.
 template <class TriangleMesh, class FaceIndexMap>
-std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Stored_frame>& curv,
-                                  const std::vector<double>& area, double tau, double min_area,
+std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Face_k>& curv,
+                                  const std::vector<float>& area, double tau, double min_area,
                                   std::vector<std::size_t>& label)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
@@ -126,8 +126,8 @@ std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, cons
 // thresholds it used, and the initial region of every face (by face index).
 struct Flat_parts
 {
-  std::vector<Stored_frame> curvature;
-  std::vector<double> area;
+  std::vector<Face_k> curvature;
+  std::vector<float> area;
   double mean_edge = 0, tau = 0, min_area = 0;
   std::vector<std::size_t> label;
   std::size_t count = 0;
@@ -142,7 +142,7 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   using parameters::get_parameter;
   check_input_mesh(tm, vpm, where);
   Flat_parts fp;
-  fp.curvature = face_curvatures_of(tm, np);
+  fp.curvature = face_curvatures_of<Face_k>(tm, np);
   fp.area = face_areas(tm, vpm, fim);
   fp.mean_edge = mean_edge_length(tm, vpm);
   fp.tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold),
@@ -186,7 +186,7 @@ double default_flatness_threshold(const TriangleMesh& tm, const NamedParameters&
                                     get_const_property_map(CGAL::vertex_point, tm));
   internal::check_input_mesh(tm, vpm, "default_flatness_threshold");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  return internal::otsu_flatness_threshold(internal::face_curvatures_of(tm, np), internal::face_areas(tm, vpm, fim),
+  return internal::otsu_flatness_threshold(internal::face_curvatures_of<internal::Face_k>(tm, np), internal::face_areas(tm, vpm, fim),
                                            internal::mean_edge_length(tm, vpm));
 }
 

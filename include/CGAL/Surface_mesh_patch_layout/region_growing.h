@@ -39,7 +39,7 @@ namespace internal {
 // area-weighted median |k_max|). On a fillet |k_max - k_min| is about its curvature,
 // on a spherical node blend it is near zero: half the typical blend curvature separates
 // them at any scale.
-inline double median_stability_threshold(const std::vector<Stored_frame>& curv, const std::vector<double>& area,
+inline double median_stability_threshold(const std::vector<Face_k>& curv, const std::vector<float>& area,
                                          const std::vector<std::size_t>& initial)
 {
   std::vector<std::pair<double, double>> values;
@@ -53,7 +53,7 @@ inline double median_stability_threshold(const std::vector<Stored_frame>& curv, 
 // face turns into a fillet, its directions do not matter, and calling it unstable
 // would lay a band of unstable faces around every initial region, along which the
 // second stage would let one region run around the others.
-inline Face_kind face_kind(const Stored_frame& c, double t)
+inline Face_kind face_kind(const Face_k& c, double t)
 {
   return (std::abs(c.k_max - c.k_min) < t && std::abs(c.k_max) >= t) ? Face_kind::UNSTABLE : Face_kind::STABLE;
 }
@@ -70,7 +70,7 @@ inline Face_kind face_kind(const Stored_frame& c, double t)
 template <class TriangleMesh, class FaceIndexMap, class Allowed, class Feature>
 void grow_stage(const TriangleMesh& tm, FaceIndexMap fim,
                 const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_of,
-                const std::vector<Vec3>& centroid, std::vector<std::size_t>& region, std::vector<double>& path,
+                const std::vector<Vec3f>& centroid, std::vector<std::size_t>& region, std::vector<float>& path,
                 const Allowed& allowed, const Feature& feature, double compactness)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
@@ -100,7 +100,7 @@ void grow_stage(const TriangleMesh& tm, FaceIndexMap fim,
       const std::size_t j = get(fim, g);
       if(region[j] != no_region || !allowed(j)) continue;
       region[j] = region[i];
-      path[j] = path[i] + distance(centroid[i], centroid[j]);
+      path[j] = float(path[i] + distance(centroid[i], centroid[j]));
       queue.emplace(key(j), order++, j);
     }
   }
@@ -115,8 +115,8 @@ void grow_stage(const TriangleMesh& tm, FaceIndexMap fim,
 //    per connected set, with no initial faces.
 // Returns the number of regions.
 template <class TriangleMesh, class FaceIndexMap>
-std::size_t grow_regions_impl(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Stored_frame>& curv,
-                              const std::vector<double>& area, const std::vector<Vec3>& centroid,
+std::size_t grow_regions_impl(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Face_k>& curv,
+                              const std::vector<float>& area, const std::vector<Vec3f>& centroid,
                               std::size_t n_initial, double t,
                               std::vector<std::size_t>& region, std::vector<Face_kind>* kinds = nullptr)
 {
@@ -144,7 +144,7 @@ std::size_t grow_regions_impl(const TriangleMesh& tm, FaceIndexMap fim, const st
     }
   mean_spacing = pairs > 0 ? mean_spacing / double(pairs) : 1.;
   const double compactness = 0.05 * typical / mean_spacing;
-  std::vector<double> path(region.size(), 0.);
+  std::vector<float> path(region.size(), 0.f);
   grow_stage(tm, fim, face_of, centroid, region, path, [&](std::size_t j) { return kind[j] == Face_kind::STABLE; },
              abs_k_max, compactness);
   grow_stage(tm, fim, face_of, centroid, region, path, [&](std::size_t j) { return kind[j] == Face_kind::UNSTABLE; },
@@ -234,7 +234,7 @@ std::size_t grow_regions(const TriangleMesh& tm, FaceRegionMap region,
                                     get_const_property_map(CGAL::vertex_point, tm));
   internal::check_input_mesh(tm, vpm, "grow_regions");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const std::vector<internal::Stored_frame> curv = internal::face_curvatures_of(tm, np);
+  const std::vector<internal::Face_k> curv = internal::face_curvatures_of<internal::Face_k>(tm, np);
   std::vector<std::size_t> label(num_faces(tm));
   std::size_t n_initial = 0;
   for(auto f : faces(tm))
@@ -243,7 +243,7 @@ std::size_t grow_regions(const TriangleMesh& tm, FaceRegionMap region,
     label[get(fim, f)] = r;
     if(r != no_region) n_initial = (std::max)(n_initial, r + 1);
   }
-  const std::vector<double> area = internal::face_areas(tm, vpm, fim);
+  const std::vector<float> area = internal::face_areas(tm, vpm, fim);
   const double t = choose_parameter(get_parameter(np, internal_np::stability_threshold),
                                     internal::median_stability_threshold(curv, area, label));
   const std::size_t n = internal::grow_regions_impl(tm, fim, curv, area, internal::face_centroids(tm, vpm, fim),

@@ -175,7 +175,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
       double t;
       along[canonical(x, t)].push_back(t);
     }
-  std::map<edge_descriptor, std::vector<std::pair<double, vertex_descriptor>>> inserted;
+  std::size_t new_vertices = 0;
   for(auto& ea : along)
   {
     std::vector<double>& ts = ea.second;
@@ -183,6 +183,20 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     std::vector<double> merged;
     for(double t : ts)
       if(merged.empty() || t - merged.back() > snap) merged.push_back(t);
+    ts.swap(merged);
+    new_vertices += ts.size();
+  }
+  // Room for everything the cut adds, reserved at once: a mesh grows its arrays by
+  // doubling, and its first insertion would otherwise double the memory of the mesh.
+  // Each new vertex on an edge adds at most three edges and two triangles once its faces
+  // are triangulated again (Euler's formula: fewer on the border).
+  reserve(tm, static_cast<typename GT::vertices_size_type>(num_vertices(tm) + new_vertices),
+          static_cast<typename GT::edges_size_type>(num_edges(tm) + 3 * new_vertices),
+          static_cast<typename GT::faces_size_type>(num_faces(tm) + 2 * new_vertices));
+  std::map<edge_descriptor, std::vector<std::pair<double, vertex_descriptor>>> inserted;
+  for(auto& ea : along)
+  {
+    const std::vector<double>& merged = ea.second;
     // split from the far end: each split leaves the part next to the source to split again
     halfedge_descriptor h = halfedge(ea.first, tm);
     const Vec3 a = P(source(h, tm)), b = P(target(h, tm));

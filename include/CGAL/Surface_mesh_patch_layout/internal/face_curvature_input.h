@@ -19,26 +19,31 @@ namespace internal {
 // The face curvatures the stages of the feature graph work on, as frames stored in float
 // (half the memory of the caller's map) indexed by face index: read from the caller's `face_curvature_map` when given, computed on
 // the fly otherwise (with the curvature named parameters of `np`).
-template <class TriangleMesh, class NamedParameters>
-std::vector<Stored_frame> face_curvatures_of(const TriangleMesh& tm, const NamedParameters& np)
+// `Value` is what the stage keeps of each face: `Stored_frame`, or `Face_k` when it needs
+// the curvatures only.
+template <class Value = Stored_frame, class TriangleMesh, class NamedParameters>
+std::vector<Value> face_curvatures_of(const TriangleMesh& tm, const NamedParameters& np)
 {
   using parameters::get_parameter;
   using parameters::is_default_parameter;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
 
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  std::vector<Stored_frame> frames(num_faces(tm));
+  std::vector<Value> frames(num_faces(tm));
   if constexpr(!is_default_parameter<NamedParameters, internal_np::face_curvature_map_t>::value)
   {
     const auto fcm = get_parameter(np, internal_np::face_curvature_map);
     for(auto f : faces(tm))
-      frames[get(fim, f)] = to_principal_frame(get(fcm, f));
+      frames[get(fim, f)] = Stored_frame(to_principal_frame(get(fcm, f)));
   }
   else
   {
-    estimate_face_principal_curvatures(tm, Stored_frame_map<GT, std::decay_t<decltype(fim)>>{&frames, fim}, np);
+    std::vector<Stored_frame> computed(num_faces(tm));
+    estimate_face_principal_curvatures(tm, Stored_frame_map<GT, std::decay_t<decltype(fim)>>{&computed, fim}, np);
+    if constexpr(std::is_same<Value, Stored_frame>::value) frames.swap(computed);
+    else std::copy(computed.begin(), computed.end(), frames.begin());
   }
-  for(const Stored_frame& c : frames)
+  for(const Value& c : frames)
     if(!std::isfinite(c.k_max) || !std::isfinite(c.k_min))
       throw Invalid_input("feature graph: a face curvature is not finite");
   return frames;

@@ -49,9 +49,8 @@ public:
     const std::size_t nv = num_vertices(tm);
     if(nv >= std::size_t(std::numeric_limits<Index>::max()))
       throw std::length_error("estimate_vertex_principal_curvatures: more than 2^32 - 1 vertices");
+    measure_.assign(nv, Measure{});
     number_in_breadth_first_order();
-    measure_.resize(nv);
-    for(std::size_t i = 0; i < nv; ++i) measure_[i] = starting_measure(vertex_[i]);
   }
 
   std::size_t size() const { return vertex_.size(); }
@@ -100,8 +99,9 @@ public:
   }
 
 private:
-  // Breadth-first order from the first vertex of each connected component, and the
-  // neighbour lists (targets of the outgoing halfedges) in that numbering.
+  // Breadth-first order from the first vertex of each connected component, the neighbour
+  // lists (targets of the outgoing halfedges) in that numbering, and the starting
+  // measures: one circulation around each vertex does all three.
   void number_in_breadth_first_order()
   {
     const std::size_t nv = num_vertices(tm_);
@@ -113,6 +113,7 @@ private:
     first_.reserve(nv + 1);
     neighbor_.clear();
     neighbor_.reserve(3 * nv + 6);
+    std::vector<Ring_vertex> ring;
     for(vertex_descriptor seed : vertices(tm_))
     {
       if(position_[get(vim_, seed)] != unset) continue;
@@ -123,6 +124,7 @@ private:
       for(std::size_t head = vertex_.size() - 1; head < vertex_.size(); ++head)
       {
         const vertex_descriptor v = vertex_[head];
+        ring.clear();
         if(halfedge(v, tm_) != Graph_traits::null_halfedge())
           for(halfedge_descriptor h : halfedges_around_source(v, tm_))
           {
@@ -130,8 +132,10 @@ private:
             Index& p = position_[get(vim_, w)];
             if(p == unset) { p = Index(vertex_.size()); vertex_.push_back(w); }
             neighbor_.push_back(p);
+            ring.push_back(Ring_vertex{p, point(w), face(h, tm_) != Graph_traits::null_face()});
           }
         first_.push_back(Index(neighbor_.size()));
+        add_starting_measure(Index(head), point(v), ring);
       }
     }
     neighbor_.shrink_to_fit();
@@ -139,36 +143,74 @@ private:
 
   Vec3 point(vertex_descriptor v) const { return Vec3::from(get(vpm_, v)); }
 
-  // area-weighted normal (|n| = 2 area) of the face of `h`, 0 for a border halfedge
-  Vec3 face_normal(halfedge_descriptor h) const
+  // a neighbour w_k of a vertex v, in the order of halfedges_around_source(v): the face
+  // of the halfedge v -> w_k is the triangle (v, w_k, w_{k-1}), and the face on the other
+  // side of it that of v -> w_{k+1}
+  struct Ring_vertex
   {
-    if(face(h, tm_) == Graph_traits::null_face()) return Vec3();
-    const Vec3 a = point(source(h, tm_)), b = point(target(h, tm_)), c = point(target(next(h, tm_), tm_));
-    return cross(b - a, c - a);
+    Index position;
+    Vec3 point;
+    bool has_face; // the halfedge v -> w_k is not a border halfedge
+  };
+
+  // The dihedral angle between unit normals u1, u2 across unit direction u; on the flat
+  // edges that most of a CAD part has, the arctangent's series instead of the call.
+  static double signed_angle(const Vec3& u1, const Vec3& u2, const Vec3& u)
+  {
+    const double sine = dot(cross(u1, u2), u), cosine = dot(u1, u2);
+    if(cosine > 0 && std::abs(sine) < 1e-4 * cosine)
+    {
+      const double x = sine / cosine;
+      return x * (1 - x * x / 3); // error below x^5 / 5 < 2e-21
+    }
+    return std::atan2(sine, cosine);
   }
 
-  // Half of the measure beta(e) |e| e e^T of each incident edge (beta: the signed dihedral
-  // angle, 0 on a border edge), a third of the normal and area of each incident face.
-  Measure starting_measure(vertex_descriptor v) const
+  // The starting measures around vertex `i` at `p`: a third of the normal and area of
+  // each incident face for `i`, and the measure beta(e) |e| e e^T of each incident edge
+  // (beta: the signed dihedral angle, 0 on a border edge), half to each end: an edge is
+  // taken from its end of smaller position, so each is computed once.
+  void add_starting_measure(Index i, const Vec3& p, const std::vector<Ring_vertex>& ring)
   {
+    const std::size_t deg = ring.size();
+    if(deg == 0) return;
     Sym3 tensor;
     Vec3 normal;
     double area = 0;
-    if(halfedge(v, tm_) != Graph_traits::null_halfedge())
-      for(halfedge_descriptor h : halfedges_around_source(v, tm_))
+    // area-weighted normals (|n| = 2 area) of the faces of the halfedges v -> w_k
+    thread_local std::vector<Vec3> face_normal;
+    face_normal.assign(deg, Vec3());
+    for(std::size_t k = 0; k < deg; ++k)
+      if(ring[k].has_face)
       {
-        const Vec3 n1 = face_normal(h), n2 = face_normal(opposite(h, tm_));
-        normal += n1 / 3.;
-        area += norm(n1) / 6.;
-        const Vec3 d = point(target(h, tm_)) - point(v);
-        const double len = norm(d);
-        if(len == 0 || squared_norm(n1) == 0 || squared_norm(n2) == 0) continue;
-        const Vec3 u = d / len, u1 = normalized(n1), u2 = normalized(n2);
-        const double beta = std::atan2(dot(cross(u1, u2), u), dot(u1, u2));
-        tensor.add_outer(u, 0.5 * beta * len);
+        face_normal[k] = cross(ring[k].point - p, ring[(k + deg - 1) % deg].point - p);
+        normal += face_normal[k] / 3.;
+        area += norm(face_normal[k]) / 6.;
       }
-    return Measure{float(tensor.xx), float(tensor.xy), float(tensor.xz), float(tensor.yy), float(tensor.yz),
-                   float(tensor.zz), float(normal.x), float(normal.y), float(normal.z), float(area)};
+    for(std::size_t k = 0; k < deg; ++k)
+    {
+      if(ring[k].position < i) continue; // taken from the other end
+      const Vec3& n1 = face_normal[k];
+      const Vec3& n2 = face_normal[(k + 1) % deg];
+      const Vec3 d = ring[k].point - p;
+      const double len = norm(d);
+      if(len == 0 || squared_norm(n1) == 0 || squared_norm(n2) == 0) continue;
+      Sym3 half;
+      const Vec3 u = d / len;
+      half.add_outer(u, 0.5 * signed_angle(normalized(n1), normalized(n2), u) * len);
+      tensor.add(half, 1.);
+      add(measure_[ring[k].position], half);
+    }
+    Measure& m = measure_[i];
+    add(m, tensor);
+    m[6] += float(normal.x); m[7] += float(normal.y); m[8] += float(normal.z);
+    m[9] += float(area);
+  }
+
+  static void add(Measure& m, const Sym3& t)
+  {
+    m[0] += float(t.xx); m[1] += float(t.xy); m[2] += float(t.xz);
+    m[3] += float(t.yy); m[4] += float(t.yz); m[5] += float(t.zz);
   }
 
   const TriangleMesh& tm_;

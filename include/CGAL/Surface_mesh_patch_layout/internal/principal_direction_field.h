@@ -40,9 +40,9 @@ public:
   template <class VertexPointMap, class FaceIndexMap>
   Principal_direction_field(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
                             const std::vector<Stored_frame>& face_curvature)
-    : tm_(tm), vim_(vim), tensor_(num_vertices(tm)), normal_(num_vertices(tm)), cylindricity_(num_vertices(tm), 0.),
-      curvature_(num_vertices(tm), 0.), weight_(num_vertices(tm), 0.)
+    : tm_(tm), vim_(vim), vertex_(num_vertices(tm))
   {
+    std::vector<float> weight(num_vertices(tm), 0.f);
     for(auto f : faces(tm))
     {
       const halfedge_descriptor h = halfedge(f, tm);
@@ -52,19 +52,31 @@ public:
       const double area = 0.5 * norm(n);
       const Principal_frame k = face_curvature[get(fim, f)].frame();
       const Vec3 d_min = normalized(k.d_min), d_max = normalized(k.d_max);
+      Sym3 t;
+      t.add_outer(d_min, area);
+      t.add_outer(d_max, -area);
       for(auto v : vertices_around_face(h, tm))
       {
         const std::size_t i = get(vim, v);
-        tensor_[i].add_outer(d_min, area);
-        tensor_[i].add_outer(d_max, -area);
-        normal_[i] += n;
-        cylindricity_[i] += area * (std::abs(k.k_max) - std::abs(k.k_min));
-        curvature_[i] += area * std::abs(k.k_max);
-        weight_[i] += area;
+        Vertex& x = vertex_[i];
+        const double add[6] = {t.xx, t.xy, t.xz, t.yy, t.yz, t.zz};
+        for(int j = 0; j < 6; ++j) x.tensor[j] += float(add[j]);
+        x.normal = Vec3(x.normal) + n;
+        x.cylindricity += float(area * (std::abs(k.k_max) - std::abs(k.k_min)));
+        x.curvature += float(area * std::abs(k.k_max));
+        weight[i] += float(area);
       }
     }
-    for(std::size_t i = 0; i < weight_.size(); ++i)
-      if(weight_[i] > 0) { cylindricity_[i] /= weight_[i]; curvature_[i] /= weight_[i]; }
+    // stored as means over the faces of each vertex, with a unit normal
+    for(std::size_t i = 0; i < vertex_.size(); ++i)
+    {
+      Vertex& x = vertex_[i];
+      x.normal = normalized(Vec3(x.normal));
+      if(!(weight[i] > 0)) continue;
+      for(float& c : x.tensor) c /= weight[i];
+      x.cylindricity /= weight[i];
+      x.curvature /= weight[i];
+    }
   }
 
   template <class FT>
@@ -79,10 +91,13 @@ public:
     for(int k = 0; k < 3; ++k)
     {
       const double w = CGAL::to_double(loc.second[k]);
-      T.add(tensor_[i[k]], w / (weight_[i[k]] > 0 ? weight_[i[k]] : 1.));
-      n += normalized(normal_[i[k]]) * w;
-      s.cylindricity += w * cylindricity_[i[k]];
-      curvature += w * curvature_[i[k]];
+      const Vertex& x = vertex_[i[k]];
+      Sym3 t;
+      t.xx = x.tensor[0]; t.xy = x.tensor[1]; t.xz = x.tensor[2]; t.yy = x.tensor[3]; t.yz = x.tensor[4]; t.zz = x.tensor[5];
+      T.add(t, w);
+      n += Vec3(x.normal) * w;
+      s.cylindricity += w * x.cylindricity;
+      curvature += w * x.curvature;
     }
     if(curvature > 0)
     {
@@ -102,11 +117,17 @@ public:
   }
 
 private:
+  // per vertex, in float (44 bytes): the area-weighted means over its faces of the
+  // tensor, the cylindricity and |k_max|, and its unit normal
+  struct Vertex
+  {
+    float tensor[6] = {0, 0, 0, 0, 0, 0}; // xx, xy, xz, yy, yz, zz
+    Vec3f normal;
+    float cylindricity = 0, curvature = 0;
+  };
   const TriangleMesh& tm_;
   VertexIndexMap vim_;
-  std::vector<Sym3> tensor_;
-  std::vector<Vec3> normal_;
-  std::vector<double> cylindricity_, curvature_, weight_;
+  std::vector<Vertex> vertex_;
 };
 
 } // namespace internal

@@ -82,6 +82,14 @@ struct Stored_frame
   }
 };
 
+// The two curvatures of a face, all the feature-graph stages need of it (8 bytes).
+struct Face_k
+{
+  float k_max = 0, k_min = 0;
+  Face_k() = default;
+  Face_k(const Stored_frame& f) : k_max(f.k_max), k_min(f.k_min) {}
+};
+
 } // namespace internal
 } // namespace Surface_mesh_patch_layout
 } // namespace CGAL

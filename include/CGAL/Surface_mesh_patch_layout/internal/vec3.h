@@ -35,6 +35,16 @@ struct Vec3
   double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
 };
 
+// A float 3-vector for the per-face and per-vertex arrays of large meshes (half the
+// memory); the computations on them run in Vec3.
+struct Vec3f
+{
+  float x = 0, y = 0, z = 0;
+  Vec3f() = default;
+  Vec3f(const Vec3& v) : x(float(v.x)), y(float(v.y)), z(float(v.z)) {}
+  operator Vec3() const { return Vec3(x, y, z); }
+};
+
 inline Vec3 operator*(double s, const Vec3& v) { return v * s; }
 inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Vec3 cross(const Vec3& a, const Vec3& b)
