@@ -20,6 +20,8 @@
 #include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/spatial_order.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -31,6 +33,7 @@
 
 #include <malloc.h>
 
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -107,6 +110,10 @@ struct Part
   std::vector<PL::Feature_curve<Mesh, K::FT>> curves;
   PL::Patch_layout<Mesh, K::FT> layout;
   Mesh work; // a copy of `mesh` for the stages that cut it
+  // the same part as a soup, and as a mesh built from the soup in spatial order
+  std::vector<K::Point_3> soup_points, work_points;
+  std::vector<std::array<std::size_t, 3>> soup_triangles, work_triangles;
+  Mesh spatial;
 };
 
 auto vmap(Part& p) { return boost::make_iterator_property_map(p.vertex_curv.begin(), get(boost::vertex_index, p.mesh)); }
@@ -133,6 +140,19 @@ std::unique_ptr<Part> load(const std::string& path)
     while(gt >> s >> c) surfaces.insert(s);
     if(!surfaces.empty()) p->brep_surfaces = surfaces.size();
   }
+  for(auto v : p->mesh.vertices()) p->soup_points.push_back(p->mesh.point(v));
+  for(auto f : p->mesh.faces())
+  {
+    const auto h = p->mesh.halfedge(f);
+    p->soup_triangles.push_back({std::size_t(p->mesh.source(h)), std::size_t(p->mesh.target(h)),
+                                 std::size_t(p->mesh.target(p->mesh.next(h)))});
+  }
+  {
+    std::vector<K::Point_3> points = p->soup_points;
+    std::vector<std::array<std::size_t, 3>> triangles = p->soup_triangles;
+    PL::sort_polygon_soup_spatially(points, triangles);
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, p->spatial);
+  }
   p->vertex_curv.resize(p->mesh.number_of_vertices());
   p->face_curv.resize(p->mesh.number_of_faces());
   PL::estimate_vertex_principal_curvatures(p->mesh, vmap(*p));
@@ -148,6 +168,24 @@ std::unique_ptr<Part> load(const std::string& path)
   p->curves = PL::smooth_feature_curves(p->mesh, p->graph, CGAL::parameters::face_curvature_map(fmap(*p)));
   p->layout = PL::compute_patch_layout(p->mesh, p->graph, p->curves, CGAL::parameters::face_curvature_map(fmap(*p)));
   return p;
+}
+
+// The whole pipeline as the tool and the README run it: the face curvatures once, for
+// every step; on the mesh it cuts (a fresh copy of the part, made outside the measurement)
+void whole_pipeline(Mesh& m)
+{
+  std::vector<PL::Principal_curvatures<K>> curvature(m.number_of_faces());
+  const auto fcm = boost::make_iterator_property_map(curvature.begin(), get(boost::face_index, m));
+  PL::estimate_face_principal_curvatures(m, fcm);
+  std::vector<std::size_t> r(m.number_of_faces());
+  auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm));
+  auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm));
+  std::vector<PL::Principal_curvatures<K>>().swap(curvature); // the cut needs no curvatures
+  auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+  auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+  auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
+  PL::split_along_patch_layout(m, g, layout, patch, type, source);
+  benchmark::DoNotOptimize(m.number_of_faces());
 }
 
 // with_memory: also measure the peak heap of one extra run (every stage does: where the
@@ -208,8 +246,9 @@ public:
 
   void print_summary() const
   {
-    std::printf("\n| part | whole pipeline (us/tri) | memory / mesh | jet fitting (us/tri, x pipeline) | VSA (us/tri, x pipeline) | "
-                "plane region growing (us/tri, x pipeline) |\n|---|---|---|---|---|---|\n");
+    std::printf("\n| part | whole pipeline (us/tri) | memory / mesh | in spatial order (us/tri) | spatial sort (us/tri) | "
+                "jet fitting (us/tri, x pipeline) | VSA (us/tri, x pipeline) | "
+                "plane region growing (us/tri, x pipeline) |\n|---|---|---|---|---|---|---|---|\n");
     for(const auto& part : by_part)
     {
       auto get = [&](const char* stage) { auto it = part.second.find(stage); return it == part.second.end() ? Result() : it->second; };
@@ -222,7 +261,9 @@ public:
         else std::snprintf(buf, sizeof buf, "-");
         return std::string(buf);
       };
-      std::printf("| %s | %.2f | %.2f | %s | %s | %s |\n", part.first.c_str(), ours.ns_per_triangle * 1e-3, ours.memory_ratio,
+      std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %s | %s | %s |\n", part.first.c_str(), ours.ns_per_triangle * 1e-3,
+                  ours.memory_ratio, get("all_whole_pipeline_spatial_order").ns_per_triangle * 1e-3,
+                  get("0_sort_polygon_soup_spatially").ns_per_triangle * 1e-3,
                   peer("peer_jet_fitting_curvatures").c_str(), peer("peer_vsa").c_str(), peer("peer_plane_region_growing").c_str());
     }
   }
@@ -287,23 +328,15 @@ int main(int argc, char** argv)
       PL::split_along_patch_layout(m, q.graph, q.layout, patch, type, source);
       benchmark::DoNotOptimize(m.number_of_faces());
     }, true, fresh_copy);
-    register_stage("all_whole_pipeline", p, [](Part& q) {
-      // as the tool and the README run it: the face curvatures once, for every step; on
-      // the mesh it cuts (a fresh copy of the part, made outside the measurement)
-      Mesh& m = q.work;
-      std::vector<PL::Principal_curvatures<K>> curvature(m.number_of_faces());
-      const auto fcm = boost::make_iterator_property_map(curvature.begin(), get(boost::face_index, m));
-      PL::estimate_face_principal_curvatures(m, fcm);
-      std::vector<std::size_t> r(m.number_of_faces());
-      auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm));
-      auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm));
-      std::vector<PL::Principal_curvatures<K>>().swap(curvature); // the cut needs no curvatures
-      auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
-      auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
-      auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
-      PL::split_along_patch_layout(m, g, layout, patch, type, source);
-      benchmark::DoNotOptimize(m.number_of_faces());
-    }, true, fresh_copy);
+    register_stage("all_whole_pipeline", p, [](Part& q) { whole_pipeline(q.work); }, true, fresh_copy);
+    // the same on the part stored in spatial order (sort_polygon_soup_spatially), and
+    // the cost of that sort
+    register_stage("all_whole_pipeline_spatial_order", p, [](Part& q) { whole_pipeline(q.work); }, true,
+                   [](Part& q) { q.work = q.spatial; });
+    register_stage("0_sort_polygon_soup_spatially", p, [](Part& q) {
+      PL::sort_polygon_soup_spatially(q.work_points, q.work_triangles);
+      benchmark::DoNotOptimize(q.work_triangles.data());
+    }, false, [](Part& q) { q.work_points = q.soup_points; q.work_triangles = q.soup_triangles; });
     register_stage("1-4_compute_feature_graph", p, [](Part& q) {
       std::vector<std::size_t> r(q.mesh.number_of_faces());
       auto g = PL::compute_feature_graph(q.mesh, rmap(r, q.mesh));

@@ -8,6 +8,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
 #include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/spatial_order.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -15,10 +16,14 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <map>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -151,4 +156,62 @@ TEST(LabelFaces, EveryInputFaceInOneCellWithoutChangingTheMesh)
   const auto s = score(p, p.mesh, source, patch, type);
   RecordProperty("type_share", std::to_string(s.type_share));
   EXPECT_GE(s.type_share, 0.95); // whole faces only: a band of half a face along every curve is off
+}
+
+// The memory order of a mesh is not part of its geometry: the same part, shuffled and
+// then stored in spatial order, gives the same cells; and the spatial order keeps the
+// corners of each face near each other in memory.
+TEST(SpatialOrder, SameCellsWhateverTheMemoryOrder)
+{
+  const cad::Part p = cad::load("small_bracket");
+  std::vector<K::Point_3> points;
+  for(auto v : p.mesh.vertices()) points.push_back(p.mesh.point(v));
+  std::vector<std::array<std::size_t, 3>> triangles;
+  for(face_descriptor f : p.mesh.faces())
+  {
+    const auto h = p.mesh.halfedge(f);
+    triangles.push_back({std::size_t(p.mesh.source(h)), std::size_t(p.mesh.target(h)), std::size_t(p.mesh.target(p.mesh.next(h)))});
+  }
+  // shuffle the points (the faces keep their input order, so the ground truth still applies)
+  std::mt19937 random(7);
+  std::vector<std::size_t> shuffle(points.size());
+  for(std::size_t i = 0; i < shuffle.size(); ++i) shuffle[i] = i;
+  std::shuffle(shuffle.begin(), shuffle.end(), random);
+  std::vector<K::Point_3> shuffled(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i) shuffled[shuffle[i]] = points[i];
+  for(auto& t : triangles) for(std::size_t& v : t) v = shuffle[v];
+  // the median over the faces of the index distance between their corners (the Hilbert
+  // curve has a few long jumps, which would dominate a mean)
+  auto median_corner_spread = [](const std::vector<std::array<std::size_t, 3>>& ts) {
+    std::vector<std::size_t> spread;
+    for(const auto& t : ts) spread.push_back(*std::max_element(t.begin(), t.end()) - *std::min_element(t.begin(), t.end()));
+    std::nth_element(spread.begin(), spread.begin() + spread.size() / 2, spread.end());
+    return double(spread[spread.size() / 2]);
+  };
+  const double spread_before = median_corner_spread(triangles);
+
+  std::vector<K::Point_3> sorted_points = shuffled;
+  std::vector<std::array<std::size_t, 3>> sorted_triangles = triangles;
+  const std::vector<std::size_t> before = PL::sort_polygon_soup_spatially(sorted_points, sorted_triangles);
+  ASSERT_EQ(before.size(), triangles.size());
+  std::vector<bool> seen(before.size(), false);
+  for(std::size_t k = 0; k < before.size(); ++k)
+  {
+    ASSERT_LT(before[k], triangles.size());
+    EXPECT_FALSE(seen[before[k]]);
+    seen[before[k]] = true;
+    for(int c = 0; c < 3; ++c) // the same corners in the same order
+      ASSERT_EQ(sorted_points[sorted_triangles[k][c]], shuffled[triangles[before[k]][c]]);
+  }
+  EXPECT_LT(median_corner_spread(sorted_triangles), spread_before / 100);
+
+  Mesh sorted_mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(sorted_points, sorted_triangles, sorted_mesh);
+  const Cut_result r = cut(sorted_mesh);
+  std::vector<std::size_t> source(r.source.size()); // back to the faces of the part
+  for(std::size_t i = 0; i < source.size(); ++i) source[i] = before[r.source[i]];
+  const auto s = score(p, r.mesh, source, r.patch, r.type);
+  EXPECT_GE(s.type_share, 0.97);
+  EXPECT_EQ(s.matched, s.surfaces);
+  EXPECT_EQ(r.cells, cut(p.mesh).cells);
 }

@@ -11,6 +11,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Surface_mesh_patch_layout/spatial_order.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair.h>
@@ -231,6 +232,14 @@ inline Input_mesh read_input(const std::string& path)
   r.split_non_manifold_vertices = points.size() - before_orient;
   if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
     throw Input_error("'" + path + "' cannot be made an oriented manifold surface");
+  {
+    // neighbours near in memory: the pipeline runs at the speed of the memory otherwise
+    // on meshes larger than the cache; `origin` follows the polygons
+    const std::vector<std::size_t> before_sort = CGAL::Surface_mesh_patch_layout::sort_polygon_soup_spatially(points, polygons);
+    std::vector<std::size_t> sorted_origin(origin.size());
+    for(std::size_t k = 0; k < before_sort.size(); ++k) sorted_origin[k] = origin[before_sort[k]];
+    origin.swap(sorted_origin);
+  }
   PMP::polygon_soup_to_polygon_mesh(points, polygons, in.mesh);
   if(in.mesh.number_of_faces() != polygons.size())
     throw Input_error("'" + path + "': the faces do not form a surface");

@@ -63,7 +63,7 @@ Patch_layout<TriangleMesh, FT> compute_patch_layout_impl(const TriangleMesh& tm,
                                    std::decay_t<decltype(fim)>, GT, FT> Builder;
   std::optional<Projection_for<TriangleMesh, NamedParameters>> own_projection;
   const auto& projection = shared_projection ? *shared_projection : own_projection.emplace(tm, vpm);
-  Builder builder(tm, vpm, vim, fim, graph, feature_curves, face_curvatures_of(tm, np), support,
+  Builder builder(tm, vpm, vim, fim, graph, feature_curves, face_curvatures_of<Face_k>(tm, np), support,
                   split_angle * M_PI / 180, projection);
   return builder.template build<Concurrency_tag>();
 }

@@ -12,6 +12,7 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,20 @@ void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* wh
   const std::string w(where);
   if(faces(tm).empty())
     throw Invalid_input(w + ": the mesh has no faces");
-  if(!CGAL::is_triangle_mesh(tm))
+  // one pass over the faces: triangles, and their area (meaningful once all are triangles)
+  bool triangles = true;
+  std::size_t degenerate = 0;
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm), h1 = next(h, tm), h2 = next(h1, tm);
+    if(next(h2, tm) != h || h1 == h || h2 == h) { triangles = false; break; }
+    const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
+               c = Vec3::from(get(vpm, target(h1, tm)));
+    const double longest = std::max({squared_distance(a, b), squared_distance(b, c), squared_distance(c, a)});
+    // zero area up to rounding: the height on the longest edge below 1e-10 of its length
+    if(!(squared_norm(cross(b - a, c - a)) > 1e-20 * longest * longest)) ++degenerate;
+  }
+  if(!triangles)
     throw Invalid_input(w + ": the mesh is not a triangle mesh (CGAL::Polygon_mesh_processing::triangulate_faces)");
   std::size_t isolated = 0;
   for(auto v : vertices(tm))
@@ -44,11 +58,13 @@ void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* wh
   // a vertex is non-manifold when its faces form more than one fan: fewer halfedges
   // around it than point to it, or more than one border halfedge pointing to it
   const auto vim = CGAL::get_initialized_vertex_index_map(tm);
-  std::vector<std::size_t> incoming(num_vertices(tm), 0), incoming_border(num_vertices(tm), 0);
+  std::vector<std::uint32_t> incoming(num_vertices(tm), 0);
+  std::vector<std::uint8_t> incoming_border(num_vertices(tm), 0);
   for(auto h : halfedges(tm))
   {
-    ++incoming[get(vim, target(h, tm))];
-    if(face(h, tm) == Graph_traits::null_face()) ++incoming_border[get(vim, target(h, tm))];
+    const std::size_t t = get(vim, target(h, tm));
+    ++incoming[t];
+    if(face(h, tm) == Graph_traits::null_face() && incoming_border[t] < 2) ++incoming_border[t];
   }
   std::size_t non_manifold = 0;
   for(auto v : vertices(tm))
@@ -57,16 +73,6 @@ void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* wh
   if(non_manifold > 0)
     throw Invalid_input(w + ": the mesh has " + std::to_string(non_manifold) +
                         " non-manifold vertices (CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices)");
-  std::size_t degenerate = 0;
-  for(auto f : faces(tm))
-  {
-    const auto h = halfedge(f, tm);
-    const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
-               c = Vec3::from(get(vpm, target(next(h, tm), tm)));
-    const double longest = std::max({squared_distance(a, b), squared_distance(b, c), squared_distance(c, a)});
-    // zero area up to rounding: the height on the longest edge below 1e-10 of its length
-    if(!(squared_norm(cross(b - a, c - a)) > 1e-20 * longest * longest)) ++degenerate;
-  }
   if(degenerate > 0)
     throw Invalid_input(w + ": the mesh has " + std::to_string(degenerate) +
                         " faces of zero area (CGAL::Polygon_mesh_processing::remove_degenerate_faces)");

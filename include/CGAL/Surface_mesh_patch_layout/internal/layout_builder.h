@@ -80,7 +80,7 @@ public:
   static constexpr std::size_t none = Layout::none;
 
   Layout_builder(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim, const Graph& graph,
-                 const std::vector<Curve_in>& feature_curves, const std::vector<Stored_frame>& face_curvature,
+                 const std::vector<Curve_in>& feature_curves, const std::vector<Face_k>& face_curvature,
                  double support, double split_angle, const Surface_projection<TriangleMesh, VertexPointMap, GT>& projection)
     : tm_(tm), vpm_(vpm), vim_(vim), fim_(fim), graph_(graph), feature_curves_(feature_curves),
       support_(support), split_angle_(split_angle), projection_(projection), walker_(tm, vpm), cutter_(tm, vpm)
