@@ -12,7 +12,9 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <mutex>
 
@@ -118,7 +120,7 @@ public:
       w = next_w;
       if(step + 1 == max_walk) return project(p);
     }
-    if(best > near_ * near_) return project(p);
+    if(best > near_ * near_ && !search_ball(p, f, w, best)) return project(p);
     Face_location l;
     l.first = f;
     for(int k = 0; k < 3; ++k) l.second[k] = FT(w[k]);
@@ -128,10 +130,41 @@ public:
   Vec3 point(const Face_location& loc) const { return geometry_.point(loc); }
 
 private:
+  // A walk that ends farther than `near_` from p may have stopped in a local minimum (a
+  // point beside a concave blend: its closest point is on the face next to the blend), or
+  // p is simply off the surface (a curve point on a coarsely meshed blend). A closer
+  // point lies within the distance d of the end of the walk from p, and next to it on the
+  // surface: the faces connected to the end within 2 d + an edge length of p are searched
+  // (a few dozen). False, for the AABB tree instead, if there are too many.
+  bool search_ball(const Vec3& p, face_descriptor& f, std::array<double, 3>& w, double& best) const
+  {
+    const double reach = 2 * std::sqrt(best) + 4 * near_, radius2 = reach * reach;
+    std::vector<face_descriptor> stack(1, f), seen(1, f);
+    while(!stack.empty())
+    {
+      const face_descriptor g = stack.back();
+      stack.pop_back();
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(g, tm_), tm_))
+        for(face_descriptor n : faces_around_target(h, tm_))
+        {
+          if(n == Graph_traits::null_face() || std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+          seen.push_back(n);
+          if(seen.size() > max_ball_faces) return false;
+          const std::array<double, 3> wn = weights(p, n);
+          const double d = squared_distance(p, at(n, wn));
+          if(d > radius2) continue; // too far from p: not a way on
+          stack.push_back(n);
+          if(d < best) { best = d; f = n; w = wn; }
+        }
+    }
+    return true;
+  }
+
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> Primitive;
   typedef CGAL::AABB_traits<GeomTraits, Primitive> Traits;
   typedef CGAL::AABB_tree<Traits> Tree;
   static constexpr int max_walk = 64;
+  static constexpr std::size_t max_ball_faces = 256;
 
   std::array<double, 3> weights(const Vec3& p, face_descriptor f) const
   {
