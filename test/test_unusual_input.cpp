@@ -14,6 +14,8 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
+#include <CGAL/boost/graph/Euler_operations.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,6 +84,19 @@ void expect_counts(const Result& r, std::size_t regions, std::size_t edges, std:
 TEST(BadInput, EmptyMesh)
 {
   EXPECT_NE(invalid_input_message(Mesh()).find("no faces"), std::string::npos);
+}
+
+TEST(BadInput, RemovedElementsNotCollected)
+{
+  // a part with one face removed but no collect_garbage():
+  // the indices of the remaining elements run past their count
+  cad::Part p = cad::load("small_box");
+  Mesh m = p.mesh;
+  const Mesh::Face_index f = *m.faces().begin();
+  CGAL::Euler::remove_face(m.halfedge(f), m);
+  EXPECT_NE(invalid_input_message(m).find("collect_garbage"), std::string::npos);
+  m.collect_garbage();
+  EXPECT_EQ(invalid_input_message(m).find("collect_garbage"), std::string::npos);
 }
 
 TEST(BadInput, NotATriangleMesh)

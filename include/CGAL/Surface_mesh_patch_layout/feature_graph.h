@@ -268,14 +268,20 @@ the surface can be the input of the patch layout).
 
 \param tm the triangle mesh, manifold
 \param region the region of every face
-\param np optional `face_index_map`
+\param np optional `vertex_point_map`, `face_index_map`
 
-\throws Invalid_input if a face has no region (`no_region`)
+\throws Invalid_input if a face has no region (`no_region`), or for a mesh that
+        `compute_feature_graph()` refuses (empty, not triangulated, non-manifold, ...)
 */
 template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
 Feature_graph<TriangleMesh> extract_feature_graph(const TriangleMesh& tm, FaceRegionMap region,
                                                   const NamedParameters& np = parameters::default_values())
 {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  internal::check_input_mesh(tm, choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                                  get_const_property_map(CGAL::vertex_point, tm)),
+                             "extract_feature_graph");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   std::vector<std::size_t> label(num_faces(tm));
   std::size_t n = 0;

@@ -121,7 +121,7 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
   check_input_mesh(tm, vpm, where);
   const bool adapt_to_noise = parameters::is_default_parameter<NamedParameters, internal_np::ball_radius_t>::value;
   const double h = mean_edge_length(tm, vpm);
-  const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius), 2. * h);
+  const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius), 2. * h); // default_curvature_ball_radius()
   if(!(radius > 0) || !std::isfinite(radius))
     throw Invalid_input(std::string(where) + ": ball_radius must be positive and finite");
 

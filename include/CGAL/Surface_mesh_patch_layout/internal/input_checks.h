@@ -30,6 +30,20 @@ void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* wh
   const std::string w(where);
   if(faces(tm).empty())
     throw Invalid_input(w + ": the mesh has no faces");
+  // the arrays of the package are indexed by the index maps, one entry per element and
+  // each element in one: a Surface_mesh with removed elements still in its arrays counts
+  // them in num_faces() etc. but iterates over the others only
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm);
+  const auto fim = CGAL::get_initialized_face_index_map(tm);
+  const std::size_t nv = num_vertices(tm), nh = num_halfedges(tm), nf = num_faces(tm);
+  std::size_t iv = 0, ih = 0, jf = 0;
+  bool indices_in_range = true;
+  for(auto v : vertices(tm)) { ++iv; if(std::size_t(get(vim, v)) >= nv) indices_in_range = false; }
+  for(auto h : halfedges(tm)) { ++ih; if(std::size_t(get(him, h)) >= nh) indices_in_range = false; }
+  for(auto f : faces(tm)) { ++jf; if(std::size_t(get(fim, f)) >= nf) indices_in_range = false; }
+  if(!indices_in_range || iv != nv || ih != nh || jf != nf)
+    throw Invalid_input(w + ": the mesh has removed elements still in its arrays (Surface_mesh::collect_garbage())");
   // one pass over the faces: triangles, and their area (meaningful once all are triangles)
   bool triangles = true;
   std::size_t degenerate = 0;
@@ -57,7 +71,6 @@ void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* wh
                         " isolated vertices (CGAL::Polygon_mesh_processing::remove_isolated_vertices)");
   // a vertex is non-manifold when its faces form more than one fan: fewer halfedges
   // around it than point to it, or more than one border halfedge pointing to it
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
   std::vector<std::uint32_t> incoming(num_vertices(tm), 0);
   std::vector<std::uint8_t> incoming_border(num_vertices(tm), 0);
   for(auto h : halfedges(tm))

@@ -112,7 +112,7 @@ private:
     first_.assign(1, 0);
     first_.reserve(nv + 1);
     neighbor_.clear();
-    neighbor_.reserve(3 * nv + 6);
+    neighbor_.reserve(num_halfedges(tm_)); // each halfedge is outgoing from one vertex
     std::vector<Ring_vertex> ring;
     for(vertex_descriptor seed : vertices(tm_))
     {
@@ -138,7 +138,6 @@ private:
         add_starting_measure(Index(head), point(v), ring);
       }
     }
-    neighbor_.shrink_to_fit();
   }
 
   Vec3 point(vertex_descriptor v) const { return Vec3::from(get(vpm_, v)); }
