@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
@@ -33,33 +34,6 @@ namespace Surface_mesh_patch_layout {
 constexpr std::size_t no_region = (std::numeric_limits<std::size_t>::max)();
 
 namespace internal {
-
-template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
-std::vector<float> face_areas(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
-{
-  std::vector<float> area(num_faces(tm));
-  for(auto f : faces(tm))
-  {
-    const auto h = halfedge(f, tm);
-    const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
-               c = Vec3::from(get(vpm, target(next(h, tm), tm)));
-    area[get(fim, f)] = float(0.5 * norm(cross(b - a, c - a)));
-  }
-  return area;
-}
-
-template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
-std::vector<Vec3f> face_centroids(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
-{
-  std::vector<Vec3f> c(num_faces(tm));
-  for(auto f : faces(tm))
-  {
-    const auto h = halfedge(f, tm);
-    c[get(fim, f)] = (Vec3::from(get(vpm, source(h, tm))) + Vec3::from(get(vpm, target(h, tm))) +
-                      Vec3::from(get(vpm, target(next(h, tm), tm)))) / 3.;
-  }
-  return c;
-}
 
 // The flatness threshold: between the two classes of split_curvature_classes(), planes
 // and blends, whatever the scale of the part, its sampling or its noise. Returns 0

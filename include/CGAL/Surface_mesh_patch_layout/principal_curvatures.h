@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/normal_cycle_diffusion.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
@@ -136,14 +137,7 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
     // diffusion goes on (the same steps as a larger radius) until the two classes of face
     // curvature are clearly apart again, or the radius reaches twice the default.
     const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-    std::vector<float> face_area(num_faces(tm));
-    for(auto f : faces(tm))
-    {
-      const auto hf = halfedge(f, tm);
-      const Vec3 a = Vec3::from(get(vpm, source(hf, tm))), b = Vec3::from(get(vpm, target(hf, tm))),
-                 c = Vec3::from(get(vpm, target(next(hf, tm), tm)));
-      face_area[get(fim, f)] = float(0.5 * norm(cross(b - a, c - a)));
-    }
+    const std::vector<float> face_area = face_areas(tm, vpm, fim);
     for(double factor = 1.25; ; factor *= 1.25)
     {
       diffusion.template diffuse_until<Concurrency_tag>(steps_for(used));

@@ -16,11 +16,11 @@ namespace CGAL {
 namespace Surface_mesh_patch_layout {
 namespace internal {
 
-// The face curvatures the stages of the feature graph work on, as frames stored in float
-// (half the memory of the caller's map) indexed by face index: read from the caller's `face_curvature_map` when given, computed on
-// the fly otherwise (with the curvature named parameters of `np`).
-// `Value` is what the stage keeps of each face: `Stored_frame`, or `Face_k` when it needs
-// the curvatures only.
+// The face curvatures a stage works on, in float, by face index: read from the caller's
+// `face_curvature_map` when given, computed on the fly otherwise (with the curvature
+// named parameters of `np`). `Value` is what the stage keeps of each face: the frame
+// (`Stored_frame`, half the memory of the caller's map), or `Face_k` when it needs the
+// curvatures only.
 template <class Value = Stored_frame, class TriangleMesh, class NamedParameters>
 std::vector<Value> face_curvatures_of(const TriangleMesh& tm, const NamedParameters& np)
 {

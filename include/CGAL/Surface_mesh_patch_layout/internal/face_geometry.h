@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/locate.h>
 
 #include <array>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_patch_layout {
@@ -69,6 +70,35 @@ private:
   const TriangleMesh& tm_;
   VertexPointMap vpm_;
 };
+
+// Per face, by face index: its area, and its centroid, in float (per-face arrays of
+// large meshes).
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
+std::vector<float> face_areas(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
+{
+  std::vector<float> area(num_faces(tm));
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
+               c = Vec3::from(get(vpm, target(next(h, tm), tm)));
+    area[get(fim, f)] = float(0.5 * norm(cross(b - a, c - a)));
+  }
+  return area;
+}
+
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
+std::vector<Vec3f> face_centroids(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
+{
+  std::vector<Vec3f> c(num_faces(tm));
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    c[get(fim, f)] = (Vec3::from(get(vpm, source(h, tm))) + Vec3::from(get(vpm, target(h, tm))) +
+                      Vec3::from(get(vpm, target(next(h, tm), tm)))) / 3.;
+  }
+  return c;
+}
 
 } // namespace internal
 } // namespace Surface_mesh_patch_layout

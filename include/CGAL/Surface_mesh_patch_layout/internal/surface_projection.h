@@ -17,6 +17,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_patch_layout {
