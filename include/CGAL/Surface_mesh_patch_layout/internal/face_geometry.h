@@ -71,33 +71,35 @@ private:
   VertexPointMap vpm_;
 };
 
-// Per face, by face index: its area, and its centroid, in float (per-face arrays of
-// large meshes).
-template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
-std::vector<float> face_areas(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
+// `value(a, b, c)` of the corners of every face, by face index.
+template <class T, class TriangleMesh, class VertexPointMap, class FaceIndexMap, class Value>
+std::vector<T> per_face(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const Value& value)
 {
-  std::vector<float> area(num_faces(tm));
+  std::vector<T> out(num_faces(tm));
   for(auto f : faces(tm))
   {
     const auto h = halfedge(f, tm);
-    const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
-               c = Vec3::from(get(vpm, target(next(h, tm), tm)));
-    area[get(fim, f)] = float(0.5 * norm(cross(b - a, c - a)));
+    out[get(fim, f)] = value(Vec3::from(get(vpm, source(h, tm))), Vec3::from(get(vpm, target(h, tm))),
+                             Vec3::from(get(vpm, target(next(h, tm), tm))));
   }
-  return area;
+  return out;
+}
+
+// The area and the centroid of every face, in float (per-face arrays of large meshes).
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
+std::vector<float> face_areas(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
+{
+  return per_face<float>(tm, vpm, fim, [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    return float(0.5 * norm(cross(b - a, c - a)));
+  });
 }
 
 template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
 std::vector<Vec3f> face_centroids(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
 {
-  std::vector<Vec3f> c(num_faces(tm));
-  for(auto f : faces(tm))
-  {
-    const auto h = halfedge(f, tm);
-    c[get(fim, f)] = (Vec3::from(get(vpm, source(h, tm))) + Vec3::from(get(vpm, target(h, tm))) +
-                      Vec3::from(get(vpm, target(next(h, tm), tm)))) / 3.;
-  }
-  return c;
+  return per_face<Vec3f>(tm, vpm, fim, [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    return Vec3f((a + b + c) / 3.);
+  });
 }
 
 } // namespace internal
