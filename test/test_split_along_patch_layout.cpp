@@ -213,5 +213,5 @@ TEST(SpatialOrder, SameCellsWhateverTheMemoryOrder)
   const auto s = score(p, r.mesh, source, r.patch, r.type);
   EXPECT_GE(s.type_share, 0.97);
   EXPECT_EQ(s.matched, s.surfaces);
-  EXPECT_EQ(r.cells, cut(p.mesh).cells);
+  EXPECT_EQ(r.cells, s.surfaces); // one cell per B-rep surface, as on the part in its own order
 }
