@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -107,6 +108,44 @@ TEST(SplitAlongPatchLayout, CoversTheInputExactlyAndKnowsTheSourceFaces)
   // every face in one cell, every cell one connected set of faces
   for(std::size_t x : r.patch) ASSERT_LT(x, r.cells);
   EXPECT_TRUE(cells_connected(r.mesh, r.patch));
+}
+
+// The vertices the cut adds lie on the layout curves: each where a curve crosses an edge,
+// or within the snapping tolerance (a tenth of the edge) of it. Crossings of one edge by
+// two curves that came from its two sides must agree on where along the edge they are.
+TEST(SplitAlongPatchLayout, NewVerticesLieOnTheCurves)
+{
+  const cad::Part p = cad::load("small_bracket");
+  Mesh m = p.mesh;
+  std::vector<std::size_t> region(m.number_of_faces());
+  const auto g = PL::compute_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
+  const auto layout = PL::compute_patch_layout(m, g);
+  std::vector<std::vector<K::Point_3>> curves;
+  for(const auto& c : layout.curves)
+  {
+    curves.emplace_back();
+    for(const auto& l : c.locations) curves.back().push_back(PMP::construct_point(l, m));
+  }
+  double h = 0;
+  for(auto e : m.edges()) h += std::sqrt(CGAL::squared_distance(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e)))));
+  h /= double(m.number_of_edges());
+  const std::size_t input_vertices = m.number_of_vertices();
+  auto patch = m.add_property_map<face_descriptor, std::size_t>("f:patch").first;
+  auto type = m.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
+  auto source = m.add_property_map<face_descriptor, std::size_t>("f:source").first;
+  ASSERT_EQ(PL::split_along_patch_layout(m, g, layout, patch, type, source), 0u);
+  ASSERT_GT(m.number_of_vertices(), input_vertices);
+  double worst = 0;
+  for(auto v : m.vertices())
+  {
+    if(std::size_t(v) < input_vertices) continue;
+    double d = std::numeric_limits<double>::infinity();
+    for(const auto& c : curves)
+      for(std::size_t k = 0; k + 1 < c.size(); ++k)
+        d = std::min(d, std::sqrt(CGAL::squared_distance(K::Segment_3(c[k], c[k + 1]), m.point(v))));
+    worst = std::max(worst, d);
+  }
+  EXPECT_LT(worst, 0.2 * h);
 }
 
 // Parts whose every B-rep surface must be matched: boxes with sphere corners, L-bracket

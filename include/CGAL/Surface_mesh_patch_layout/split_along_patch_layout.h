@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -93,6 +94,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   // ---- before any change: input face indices, the labels of the input faces, the
   // sides of the curves, and every curve as a chain of vertex and edge crossings
   // the index of every input face, in face order; it becomes the source of the faces cut from it
+  // (32 bits: the input checks bound the number of faces)
   auto origin_map = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
   {
     std::size_t i = 0;
@@ -105,12 +107,14 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
                                 CGAL::parameters::face_index_map(origin_map));
   const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, CGAL::parameters::default_values());
 
-  // a crossing: a vertex, or a point on an edge (halfedge h, at parameter t from source(h))
+  // a crossing: a vertex, or a point on an edge (halfedge h, at parameter t from source(h));
+  // the points on edges become new vertices, the `slot`-th of them
   struct Crossing
   {
     vertex_descriptor vertex = GT::null_vertex();
     halfedge_descriptor h = GT::null_halfedge();
     double t = 0;
+    std::size_t slot = 0;
   };
   const Face_geometry<TriangleMesh, decltype(vpm)> geometry(tm, vpm);
   auto corners = [&](face_descriptor f) { return geometry.corners(f); };
@@ -159,13 +163,19 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     if(c.closed && chains[ci].size() > 1) chains[ci].push_back(chains[ci].front());
   }
 
-  // ---- crossings per edge, snapped to vertices and to each other
-  std::map<edge_descriptor, std::vector<double>> along; // parameters from source(halfedge(e))
+  // ---- crossings per edge, snapped to vertices and to each other: every point on an
+  // edge, sorted by edge and parameter, the close ones merged. A point is seen from the
+  // smaller of its edge's two halfedges, the same for the crossings of every curve
+  // whichever face each came from (not halfedge(edge(h)): a Surface_mesh edge made from
+  // h gives h back).
   auto canonical = [&](const Crossing& x, double& t) {
-    const halfedge_descriptor hc = halfedge(edge(x.h, tm), tm);
-    t = hc == x.h ? x.t : 1 - x.t;
-    return edge(x.h, tm);
+    const halfedge_descriptor o = opposite(x.h, tm);
+    const bool flip = o < x.h;
+    t = flip ? 1 - x.t : x.t;
+    return flip ? o : x.h;
   };
+  typedef std::pair<halfedge_descriptor, double> Edge_point;
+  std::vector<Edge_point> along;
   for(auto& chain : chains)
     for(Crossing& x : chain)
     {
@@ -173,19 +183,34 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
       if(x.t < snap) { x.vertex = source(x.h, tm); x.h = GT::null_halfedge(); continue; }
       if(x.t > 1 - snap) { x.vertex = target(x.h, tm); x.h = GT::null_halfedge(); continue; }
       double t;
-      along[canonical(x, t)].push_back(t);
+      const halfedge_descriptor e = canonical(x, t);
+      along.emplace_back(e, t);
     }
-  std::size_t new_vertices = 0;
-  for(auto& ea : along)
+  std::sort(along.begin(), along.end());
   {
-    std::vector<double>& ts = ea.second;
-    std::sort(ts.begin(), ts.end());
-    std::vector<double> merged;
-    for(double t : ts)
-      if(merged.empty() || t - merged.back() > snap) merged.push_back(t);
-    ts.swap(merged);
-    new_vertices += ts.size();
+    std::size_t kept = 0;
+    for(std::size_t k = 0; k < along.size(); ++k)
+      if(kept == 0 || along[kept - 1].first != along[k].first || along[k].second - along[kept - 1].second > snap)
+        along[kept++] = along[k];
+    along.resize(kept);
+    along.shrink_to_fit();
   }
+  // the slot of every crossing on an edge: the nearest kept point of its edge
+  for(auto& chain : chains)
+    for(Crossing& x : chain)
+    {
+      if(x.h == GT::null_halfedge()) continue;
+      double t;
+      const halfedge_descriptor e = canonical(x, t);
+      const auto above = std::lower_bound(along.begin(), along.end(), Edge_point(e, t));
+      std::size_t best = std::size_t(-1);
+      double d = 2;
+      if(above != along.end() && above->first == e) { best = std::size_t(above - along.begin()); d = above->second - t; }
+      if(above != along.begin() && std::prev(above)->first == e && t - std::prev(above)->second < d)
+        best = std::size_t(std::prev(above) - along.begin());
+      x.slot = best;
+    }
+  const std::size_t new_vertices = along.size();
   // Room for everything the cut adds, reserved at once: a mesh grows its arrays by
   // doubling, and its first insertion would otherwise double the memory of the mesh.
   // Each new vertex on an edge adds at most three edges and two triangles once its faces
@@ -193,32 +218,28 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   reserve(tm, static_cast<typename GT::vertices_size_type>(num_vertices(tm) + new_vertices),
           static_cast<typename GT::edges_size_type>(num_edges(tm) + 3 * new_vertices),
           static_cast<typename GT::faces_size_type>(num_faces(tm) + 2 * new_vertices));
-  std::map<edge_descriptor, std::vector<std::pair<double, vertex_descriptor>>> inserted;
-  for(auto& ea : along)
+  std::vector<vertex_descriptor> inserted(new_vertices);
+  for(std::size_t first = 0; first < along.size();)
   {
-    const std::vector<double>& merged = ea.second;
+    std::size_t last = first;
+    while(last < along.size() && along[last].first == along[first].first) ++last;
     // split from the far end: each split leaves the part next to the source to split again
-    halfedge_descriptor h = halfedge(ea.first, tm);
+    halfedge_descriptor h = along[first].first;
     const Vec3 a = P(source(h, tm)), b = P(target(h, tm));
-    std::vector<std::pair<double, vertex_descriptor>> vs;
-    for(std::size_t k = merged.size(); k-- > 0;)
+    for(std::size_t k = last; k-- > first;)
     {
       const halfedge_descriptor hn = CGAL::Euler::split_edge(h, tm);
-      const Vec3 q = a * (1 - merged[k]) + b * merged[k];
+      const Vec3 q = a * (1 - along[k].second) + b * along[k].second;
       put(vpm, target(hn, tm), Point(q.x, q.y, q.z));
-      vs.emplace_back(merged[k], target(hn, tm));
+      inserted[k] = target(hn, tm);
       h = hn;
     }
-    inserted[ea.first] = vs;
+    first = last;
   }
+  std::vector<Edge_point>().swap(along);
   auto vertex_of = [&](const Crossing& x) {
     if(x.h == GT::null_halfedge()) return x.vertex;
-    double t;
-    const edge_descriptor e = canonical(x, t);
-    vertex_descriptor best = GT::null_vertex();
-    double d = 2;
-    for(const auto& tv : inserted[e]) if(std::abs(tv.first - t) < d) { d = std::abs(tv.first - t); best = tv.second; }
-    return best;
+    return x.slot < inserted.size() ? inserted[x.slot] : GT::null_vertex();
   };
 
   // the shortest path of mesh edges from a to b (as halfedges from a towards b), searched
@@ -350,12 +371,13 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   }
 
   // ---- labels: flood from the curves' sides, the rest from the input labels
-  auto label_map = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
-  for(face_descriptor f : faces(tm)) put(label_map, f, none);
+  const std::uint32_t unlabelled = std::numeric_limits<std::uint32_t>::max();
+  auto label_map = get(CGAL::dynamic_face_property_t<std::uint32_t>(), tm);
+  for(face_descriptor f : faces(tm)) put(label_map, f, unlabelled);
   std::deque<face_descriptor> queue;
   auto seed = [&](face_descriptor f, std::size_t cell) {
-    if(f == GT::null_face() || cell == none || get(label_map, f) != none) return;
-    put(label_map, f, cell);
+    if(f == GT::null_face() || cell == none || get(label_map, f) != unlabelled) return;
+    put(label_map, f, std::uint32_t(cell));
     queue.push_back(f);
   };
   auto constrained = get(CGAL::dynamic_edge_property_t<bool>(), tm);
@@ -374,7 +396,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
       if(!get(constrained, edge(h, tm))) seed(face(opposite(h, tm), tm), get(label_map, f));
   }
   for(face_descriptor f : faces(tm))
-    if(get(label_map, f) == none) put(label_map, f, input_label[origin[f]]);
+    if(get(label_map, f) == unlabelled) put(label_map, f, input_label[origin[f]]);
   struct Label_ref
   {
     decltype(label_map)* map;
@@ -382,7 +404,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     {
       decltype(label_map)* map; face_descriptor f;
       operator std::size_t() const { return get(*map, f); }
-      Ref& operator=(std::size_t v) { put(*map, f, v); return *this; }
+      Ref& operator=(std::size_t v) { put(*map, f, std::uint32_t(v)); return *this; }
     };
     Ref operator()(face_descriptor f) const { return Ref{map, f}; }
   } label_of{&label_map};
