@@ -17,7 +17,9 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -120,8 +122,8 @@ void keep_cells_connected(const TriangleMesh& tm, LabelOf& label)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::face_descriptor face_descriptor;
-  const std::size_t unset = std::size_t(-1);
-  auto piece = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  const std::uint32_t unset = std::numeric_limits<std::uint32_t>::max();
+  auto piece = get(CGAL::dynamic_face_property_t<std::uint32_t>(), tm);
   for(int round = 0; round < 8; ++round)
   {
     // the connected pieces of every cell
@@ -130,7 +132,7 @@ void keep_cells_connected(const TriangleMesh& tm, LabelOf& label)
     for(face_descriptor f : faces(tm))
     {
       if(get(piece, f) != unset) continue;
-      const std::size_t id = pieces.size();
+      const std::uint32_t id = std::uint32_t(pieces.size());
       pieces.emplace_back(1, f);
       put(piece, f, id);
       for(std::size_t k = 0; k < pieces[id].size(); ++k)
@@ -231,8 +233,9 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
     return it == m.end() ? none : it->second;
   };
 
-  // the pieces of every curve, per face
-  std::vector<std::vector<Curve_piece>> pieces(num_faces(tm));
+  // the pieces of every curve, grouped by face: those of face i are
+  // pieces[first_piece[i]] to pieces[first_piece[i + 1]] (an offset per face, not a list)
+  std::vector<std::pair<std::uint32_t, Curve_piece>> by_face;
   const Plane_cut<TriangleMesh, std::decay_t<decltype(vpm)>, FT> cutter(tm, vpm);
   for(std::size_t ci = 0; ci < layout.curves.size(); ++ci)
   {
@@ -243,18 +246,28 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
     for(std::size_t j = 0; j + 1 < path.size(); ++j)
     {
       const face_descriptor f = in_face(path[j + 1], path[j].first) ? path[j].first : path[j + 1].first;
-      pieces[get(fim, f)].push_back(Curve_piece{point(path[j]), point(path[j + 1]), left, right});
+      by_face.emplace_back(std::uint32_t(get(fim, f)), Curve_piece{point(path[j]), point(path[j + 1]), left, right});
     }
   }
+  std::stable_sort(by_face.begin(), by_face.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::uint32_t> first_piece(num_faces(tm) + 1, 0);
+  for(const auto& fp : by_face) ++first_piece[fp.first + 1];
+  for(std::size_t i = 0; i + 1 < first_piece.size(); ++i) first_piece[i + 1] += first_piece[i];
+  std::vector<Curve_piece> pieces;
+  pieces.reserve(by_face.size());
+  for(const auto& fp : by_face) pieces.push_back(fp.second);
+  std::vector<std::pair<std::uint32_t, Curve_piece>>().swap(by_face);
+  auto crossed = [&](face_descriptor f) { const std::size_t i = get(fim, f); return first_piece[i] != first_piece[i + 1]; };
 
   // the cell at point x of a crossed face: the side of the nearest piece
   auto cell_at = [&](face_descriptor f, const Vec3& x) {
-    const auto& ps = pieces[get(fim, f)];
+    const std::size_t i = get(fim, f);
     const Vec3 n = normal(f);
     double best = std::numeric_limits<double>::infinity();
     std::size_t cell = none;
-    for(const Curve_piece& pc : ps)
+    for(std::uint32_t k = first_piece[i]; k < first_piece[i + 1]; ++k)
     {
+      const Curve_piece& pc = pieces[k];
       const Vec3 d = pc.q - pc.p;
       const double L2 = squared_norm(d);
       const double u = L2 > 0 ? std::max(0., std::min(1., dot(x - pc.p, d) / L2)) : 0.;
@@ -268,11 +281,13 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
     return cell;
   };
 
-  std::vector<std::size_t> label(num_faces(tm), none);
+  // 32-bit labels (the input checks bound the number of faces): half the memory
+  const std::uint32_t unlabelled = std::numeric_limits<std::uint32_t>::max(), visiting = unlabelled - 1;
+  std::vector<std::uint32_t> label(num_faces(tm), unlabelled);
   std::deque<face_descriptor> queue;
   for(face_descriptor f : faces(tm))
   {
-    if(pieces[get(fim, f)].empty()) continue;
+    if(!crossed(f)) continue;
     const auto c = corners(f);
     std::map<std::size_t, int> votes;
     for(int i = 0; i <= 5; ++i)
@@ -284,15 +299,15 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
         if(cell != none) ++votes[cell];
       }
     int most = 0;
-    for(const auto& v : votes) if(v.second > most) { most = v.second; label[get(fim, f)] = v.first; }
+    for(const auto& v : votes) if(v.second > most) { most = v.second; label[get(fim, f)] = std::uint32_t(v.first); }
     // the uncrossed neighbours take the cell on their side of the shared edge
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
     {
       const face_descriptor g = face(opposite(h, tm), tm);
-      if(g == GT::null_face() || !pieces[get(fim, g)].empty() || label[get(fim, g)] != none) continue;
+      if(g == GT::null_face() || crossed(g) || label[get(fim, g)] != unlabelled) continue;
       const std::size_t cell = cell_at(f, (P(source(h, tm)) + P(target(h, tm))) * 0.5);
       if(cell == none) continue;
-      label[get(fim, g)] = cell;
+      label[get(fim, g)] = std::uint32_t(cell);
       queue.push_back(g);
     }
   }
@@ -304,22 +319,23 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
     {
       const face_descriptor g = face(opposite(h, tm), tm);
-      if(g == GT::null_face() || label[get(fim, g)] != none || !pieces[get(fim, g)].empty()) continue;
+      if(g == GT::null_face() || label[get(fim, g)] != unlabelled || crossed(g)) continue;
       label[get(fim, g)] = label[get(fim, f)];
       queue.push_back(g);
     }
   }
   // faces no curve bounds (a component with no layout curve): the face patch of their region
   {
-    std::vector<std::size_t> region(num_faces(tm), none);
+    std::vector<std::uint32_t> region(num_faces(tm), unlabelled);
     for(std::size_t r = 0; r < graph.regions.size(); ++r)
-      for(face_descriptor f : graph.regions[r].initial_faces) region[get(fim, f)] = r;
+      for(face_descriptor f : graph.regions[r].initial_faces) region[get(fim, f)] = std::uint32_t(r);
+    auto region_of = [&](face_descriptor f) -> std::size_t { const std::uint32_t r = region[get(fim, f)]; return r == unlabelled ? none : r; };
     for(face_descriptor f : faces(tm))
     {
-      if(label[get(fim, f)] != none) continue;
+      if(label[get(fim, f)] != unlabelled) continue;
       std::vector<face_descriptor> component(1, f), stack(1, f);
-      label[get(fim, f)] = none - 1; // visiting
-      std::size_t r = region[get(fim, f)];
+      label[get(fim, f)] = visiting;
+      std::size_t r = region_of(f);
       while(!stack.empty())
       {
         const face_descriptor x = stack.back();
@@ -327,9 +343,9 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
         for(halfedge_descriptor h : halfedges_around_face(halfedge(x, tm), tm))
         {
           const face_descriptor g = face(opposite(h, tm), tm);
-          if(g == GT::null_face() || label[get(fim, g)] != none) continue;
-          label[get(fim, g)] = none - 1;
-          if(r == none) r = region[get(fim, g)];
+          if(g == GT::null_face() || label[get(fim, g)] != unlabelled) continue;
+          label[get(fim, g)] = visiting;
+          if(r == none) r = region_of(g);
           component.push_back(g);
           stack.push_back(g);
         }
@@ -350,15 +366,15 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
       if(cell == none) // no flat face at all: the face patch of the first region without cells
         for(const auto& fp : face_patch_of_region)
           if(layout.cells[fp.second].boundary.empty()) { cell = fp.second; break; }
-      for(face_descriptor g : component) label[get(fim, g)] = cell;
+      for(face_descriptor g : component) label[get(fim, g)] = cell == none ? unlabelled : std::uint32_t(cell);
     }
   }
-  auto label_of = [&](face_descriptor f) -> std::size_t& { return label[get(fim, f)]; };
+  auto label_of = [&](face_descriptor f) -> std::uint32_t& { return label[get(fim, f)]; };
   keep_cells_connected(tm, label_of);
   for(face_descriptor f : faces(tm))
   {
-    const std::size_t l = label[get(fim, f)];
-    if(l == none || l >= layout.cells.size())
+    const std::uint32_t l = label[get(fim, f)];
+    if(l >= layout.cells.size())
       throw Invalid_input("label_faces_with_patch_layout: a face is in no cell of the layout");
     put(face_patch, f, l);
     put(face_type, f, layout.cells[l].type);
