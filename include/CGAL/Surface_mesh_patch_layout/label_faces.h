@@ -176,36 +176,17 @@ void keep_cells_connected(const TriangleMesh& tm, LabelOf& label)
 
 } // namespace internal
 
-/*!
-\ingroup PkgSurfaceMeshPatchLayoutRef
+namespace internal {
 
-Labels every face of `tm` with the cell of `layout` that holds most of its area, without
-changing the mesh: a face no curve crosses takes the cell it lies in; a face crossed by
-curves is sampled at 21 points, each taking the cell on its side of the nearest curve
-piece in the face, and takes the cell of most samples. Each curve knows its two cells
-(an offset curve separates its face patch from its fillet, a node curve its fillet or
-face patch from its node patch), so no cell is guessed.
-
-\tparam TriangleMesh a model of `FaceListGraph`
-\tparam FacePatchMap a model of `WritablePropertyMap` from faces to `std::size_t` (the index of the cell in `layout.cells`)
-\tparam FaceTypeMap a model of `WritablePropertyMap` from faces to `Cell_type`
-
-\param tm the triangle mesh the layout was computed on
-\param graph its feature graph
-\param layout its patch layout
-\param face_patch receives the cell of every face
-\param face_type receives the type of that cell
-\param np optional `vertex_point_map`, `face_index_map`
-*/
-template <class TriangleMesh, class FT, class FacePatchMap, class FaceTypeMap,
-          class NamedParameters = parameters::Default_named_parameters>
-void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
-                                   const Patch_layout<TriangleMesh, FT>& layout, FacePatchMap face_patch,
-                                   FaceTypeMap face_type, const NamedParameters& np = parameters::default_values())
+// label_faces_with_patch_layout(); with `whole_cells` false, the pieces of a cell that
+// the sampling leaves apart stay so (for a caller that joins them after a cut anyway)
+template <class TriangleMesh, class FT, class FacePatchMap, class FaceTypeMap, class NamedParameters>
+void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                 const Patch_layout<TriangleMesh, FT>& layout, FacePatchMap face_patch, FaceTypeMap face_type,
+                 const NamedParameters& np, bool whole_cells)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  using namespace internal;
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::face_descriptor face_descriptor;
   typedef typename GT::vertex_descriptor vertex_descriptor;
@@ -370,7 +351,7 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
     }
   }
   auto label_of = [&](face_descriptor f) -> std::uint32_t& { return label[get(fim, f)]; };
-  keep_cells_connected(tm, label_of);
+  if(whole_cells) keep_cells_connected(tm, label_of);
   for(face_descriptor f : faces(tm))
   {
     const std::uint32_t l = label[get(fim, f)];
@@ -379,6 +360,39 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
     put(face_patch, f, l);
     put(face_type, f, layout.cells[l].type);
   }
+}
+
+
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Labels every face of `tm` with the cell of `layout` that holds most of its area, without
+changing the mesh: a face no curve crosses takes the cell it lies in; a face crossed by
+curves is sampled at 21 points, each taking the cell on its side of the nearest curve
+piece in the face, and takes the cell of most samples. Each curve knows its two cells
+(an offset curve separates its face patch from its fillet, a node curve its fillet or
+face patch from its node patch), so no cell is guessed.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam FacePatchMap a model of `WritablePropertyMap` from faces to `std::size_t` (the index of the cell in `layout.cells`)
+\tparam FaceTypeMap a model of `WritablePropertyMap` from faces to `Cell_type`
+
+\param tm the triangle mesh the layout was computed on
+\param graph its feature graph
+\param layout its patch layout
+\param face_patch receives the cell of every face
+\param face_type receives the type of that cell
+\param np optional `vertex_point_map`, `face_index_map`
+*/
+template <class TriangleMesh, class FT, class FacePatchMap, class FaceTypeMap,
+          class NamedParameters = parameters::Default_named_parameters>
+void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                                   const Patch_layout<TriangleMesh, FT>& layout, FacePatchMap face_patch,
+                                   FaceTypeMap face_type, const NamedParameters& np = parameters::default_values())
+{
+  internal::label_faces(tm, graph, layout, face_patch, face_type, np, true);
 }
 
 } // namespace Surface_mesh_patch_layout

@@ -95,16 +95,18 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   // sides of the curves, and every curve as a chain of vertex and edge crossings
   // the index of every input face, in face order; it becomes the source of the faces cut from it
   // (32 bits: the input checks bound the number of faces)
-  auto origin_map = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  auto origin_map = get(CGAL::dynamic_face_property_t<std::uint32_t>(), tm);
   {
-    std::size_t i = 0;
+    std::uint32_t i = 0;
     for(face_descriptor f : faces(tm)) put(origin_map, f, i++);
   }
-  std::vector<std::size_t> input_label(num_faces(tm));
+  std::vector<std::uint32_t> input_label(num_faces(tm));
   std::vector<Cell_type> input_type(num_faces(tm));
-  label_faces_with_patch_layout(tm, graph, layout, boost::make_iterator_property_map(input_label.begin(), origin_map),
-                                boost::make_iterator_property_map(input_type.begin(), origin_map),
-                                CGAL::parameters::face_index_map(origin_map));
+  // (the faces the flood from the curves below does not reach take these; the cells are
+  // made whole once, after the cut)
+  label_faces(tm, graph, layout, boost::make_iterator_property_map(input_label.begin(), origin_map),
+              boost::make_iterator_property_map(input_type.begin(), origin_map),
+              CGAL::parameters::face_index_map(origin_map), false);
   const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, CGAL::parameters::default_values());
 
   // a crossing: a vertex, or a point on an edge (halfedge h, at parameter t from source(h));
