@@ -150,8 +150,9 @@ TEST(SplitAlongPatchLayout, NewVerticesLieOnTheCurves)
 
 // Parts whose every B-rep surface must be matched: boxes with sphere corners, L-bracket
 // and slot with torus blends at reflex corners, an open tray (cut-open blends excluded).
-// small_tapered (variable radius) and small_gable (a ridge fillet 1.3 edges wide) are
-// scored by benchmark/score_parts but not held to this bar.
+// small_tapered (variable radius), small_gable (a ridge fillet 1.3 edges wide),
+// small_hip_roof and small_pocket are scored by benchmark/score_parts but not held to
+// this bar (some of their node blends are matched below IoU 0.8).
 #ifndef SMPL_CELL_PARTS
 #define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray"
 #endif
@@ -172,12 +173,16 @@ TEST_P(CellsOnPart, MatchTheBrepSurfacesOneToOne)
 
 INSTANTIATE_TEST_SUITE_P(Parts, CellsOnPart, ::testing::Values(SMPL_CELL_PARTS));
 
-TEST(SplitAlongPatchLayout, NoisyBoxTypeShare)
+// the noisy box: a lower bar for the type share (the boundaries jitter with the noise),
+// but every surface matched, its small sphere corners too
+TEST(SplitAlongPatchLayout, NoisyBoxTypeShareAndMatches)
 {
   const cad::Part p = cad::load("small_box_noisy");
   const Cut_result r = cut(p.mesh);
   const auto s = score(p, r.mesh, r.source, r.patch, r.type);
   EXPECT_GE(s.type_share, 0.95);
+  EXPECT_EQ(s.matched, s.surfaces);
+  EXPECT_TRUE(cells_connected(r.mesh, r.patch));
   EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
 }
 

@@ -321,10 +321,12 @@ private:
 
   // The tangency line of the side `side` of edge e near node n, as a line fitted to the
   // points where rays from the feature curve enter the flat part, between `from` and `to`
-  // fillet radii from the node (by default 1.5 and 5: along the fillet, past the blur of
-  // the corner). False if there are too few.
+  // fillet radii from the node (by default 1.5 and 10: along the fillet, past the blur of
+  // the corner), and at most up to as far from the other end. A long window: the line is
+  // extrapolated to the corner, where an error in its direction counts several times
+  // (on a noisy mesh, the hits scatter by a fifth of an edge). False if there are too few.
   bool tangency_line_near(std::size_t e, std::size_t side, std::size_t n, Vec3& origin, Vec3& direction,
-                          double from_radii = 1.5, double to_radii = 5) const
+                          double from_radii = 1.5, double to_radii = 10) const
   {
     const auto& edge = graph_.edges[e];
     const std::size_t r = side == 0 ? edge.left_region : edge.right_region;
@@ -332,7 +334,7 @@ private:
     const double L = pl.length();
     if(pl.p.size() < 2 || !(kappa_[e] > 0) || !(L > 0)) return false;
     const double rad = 1 / kappa_[e];
-    const double from = std::min(from_radii * rad, 0.3 * L), to = std::min(to_radii * rad, 0.5 * L);
+    const double from = std::min(from_radii * rad, 0.3 * L), to = std::min(to_radii * rad, L - from);
     if(!(to > from)) return false;
     const bool at_start = edge.source_node == n;
     std::vector<Vec3> hits;
@@ -521,8 +523,8 @@ private:
     for(int attempt = 0; attempt < 2; ++attempt)
     {
       Vec3 o1, d1, o2, d2;
-      if(!tangency_line_near(e1, s1, n, o1, d1, from1, from1 + 3.5) ||
-         !tangency_line_near(e2, s2, n, o2, d2, from2, from2 + 3.5)) return false;
+      if(!tangency_line_near(e1, s1, n, o1, d1, from1, from1 + 8.5) ||
+         !tangency_line_near(e2, s2, n, o2, d2, from2, from2 + 8.5)) return false;
       // directed away from the node, along the fillets
       if(dot(d1, tangent_at_node(e1, n)) < 0) d1 = -d1;
       if(dot(d2, tangent_at_node(e2, n)) < 0) d2 = -d2;
