@@ -149,12 +149,13 @@ TEST(SplitAlongPatchLayout, NewVerticesLieOnTheCurves)
 }
 
 // Parts whose every B-rep surface must be matched: boxes with sphere corners, L-bracket
-// and slot with torus blends at reflex corners, an open tray (cut-open blends excluded).
-// small_tapered (variable radius), small_gable (a ridge fillet 1.3 edges wide),
-// small_hip_roof and small_pocket are scored by benchmark/score_parts but not held to
-// this bar (some of their node blends are matched below IoU 0.8).
+// and slot with torus blends at reflex corners, an open tray (cut-open blends excluded),
+// a pocket (blends where a concave fillet meets convex ones). small_tapered (variable
+// radius), small_gable (a ridge fillet 1.3 edges wide) and small_hip_roof are scored by
+// benchmark/score_parts but not held to this bar (some of their node blends are matched
+// below IoU 0.8).
 #ifndef SMPL_CELL_PARTS
-#define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray"
+#define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray", "small_pocket"
 #endif
 
 class CellsOnPart : public ::testing::TestWithParam<std::string> {};

@@ -421,7 +421,9 @@ private:
     if(pl.p.size() < 2 || !(kappa_[e] > 0) || !(L > 0)) return hits;
     until = std::min(until, L);
     const bool at_start = edge.source_node == n;
-    const std::size_t samples = std::size_t(until / mean_edge_) + 1;
+    // a ray every half edge: the arc near a node spans a few edges only, and the hits
+    // (interpolated where the curvature falls) resolve it below the edge length
+    const std::size_t samples = std::size_t(until / (0.5 * mean_edge_)) + 1;
     for(std::size_t k = 0; k <= samples; ++k)
     {
       const double s = until * double(k) / double(samples);
