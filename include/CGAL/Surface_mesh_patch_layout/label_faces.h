@@ -362,7 +362,6 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
   }
 }
 
-
 } // namespace internal
 
 /*!
