@@ -82,7 +82,13 @@ feature curves:
    there (the node blend at the node, the fillets of the edges bounding the region, the
    smallest of them): this is where the blurred curvature step of a tangency crosses half
    its height, i.e. the tangency line itself. The region's initial faces `I_i` count as
-   flat in any case.
+   flat in any case. At a convex corner of the region's flat part, which the blurred
+   curvature rounds off, the offset node moves to the corner itself: where the tangency
+   lines of the two fillets meet, each a line fitted to the points where rays from its
+   feature curve enter the flat part between 1.5 and 10 fillet radii from the node. At a
+   reflex corner, where the flat part ends in an arc around the node blend, a circle arc
+   tangent to the two lines is fitted to those points near the node; its ends become two
+   offset nodes and the arc a node curve.
 2. **Offset curves** (§4.2). Each feature curve is sampled uniformly by arc length between
    the foot points of its two offset nodes; from each sample a straightest geodesic is shot
    perpendicular to the curve into the region until it enters the flat part (where
