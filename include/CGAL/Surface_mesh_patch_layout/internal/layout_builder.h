@@ -338,7 +338,10 @@ private:
     if(!(to > from)) return false;
     const bool at_start = edge.source_node == n;
     std::vector<Vec3> hits;
-    const std::size_t samples = std::max<std::size_t>(4, std::size_t((to - from) / mean_edge_) + 1);
+    // a ray per edge length, but at most 48: the error of the fitted direction falls with
+    // the square root of their number, and on a fine mesh a ray per edge over 8.5 radii
+    // costs as much as all the offset curves together
+    const std::size_t samples = std::min<std::size_t>(48, std::max<std::size_t>(4, std::size_t((to - from) / mean_edge_) + 1));
     for(std::size_t k = 0; k < samples; ++k)
     {
       const double s = from + (to - from) * double(k) / double(samples - 1);
@@ -422,8 +425,9 @@ private:
     until = std::min(until, L);
     const bool at_start = edge.source_node == n;
     // a ray every half edge: the arc near a node spans a few edges only, and the hits
-    // (interpolated where the curvature falls) resolve it below the edge length
-    const std::size_t samples = std::size_t(until / (0.5 * mean_edge_)) + 1;
+    // (interpolated where the curvature falls) resolve it below the edge length; on a
+    // mesh much finer than the fillet, 40 rays resolve it as well
+    const std::size_t samples = std::min<std::size_t>(40, std::size_t(until / (0.5 * mean_edge_)) + 1);
     for(std::size_t k = 0; k <= samples; ++k)
     {
       const double s = until * double(k) / double(samples);
