@@ -418,7 +418,8 @@ smooth_feature_curves_impl(const TriangleMesh& tm, const Feature_graph<TriangleM
   if(graph.edges.empty()) return curves;
 
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  typedef Principal_direction_field<TriangleMesh, std::decay_t<decltype(vim)>> Field;
+  typedef Principal_direction_field<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>,
+                                    std::decay_t<decltype(fim)>> Field;
   const Field field(tm, vpm, vim, fim, face_curvatures_of(tm, np));
   std::optional<Projection> own_projection;
   const Projection& projection = shared_projection ? *shared_projection : own_projection.emplace(tm, vpm);

@@ -10,7 +10,9 @@
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <atomic>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -31,59 +33,38 @@ struct Direction_sample
 // face interpolates its vertices' tensors barycentrically; its eigenvector of largest
 // eigenvalue in the tangent plane is d_min. A face-constant field would make the
 // alignment energy jump whenever a curve vertex crosses an edge.
-template <class TriangleMesh, class VertexIndexMap>
+//
+// The smoothing reads the field only near the feature curves, a small part of the mesh:
+// each vertex's entry is computed the first time it is read (from its own faces, so the
+// result does not depend on the order of the reads) and kept, in blocks of consecutive
+// vertices allocated when first needed. Reads may come from several threads at once:
+// blocks and entries are published atomically, and a thread that finds an entry being
+// written by another computes it for itself.
+template <class TriangleMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap>
 class Principal_direction_field
 {
 public:
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
 
-  template <class VertexPointMap, class FaceIndexMap>
   Principal_direction_field(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
-                            const std::vector<Stored_frame>& face_curvature)
-    : tm_(tm), vim_(vim), vertex_(num_vertices(tm))
+                            std::vector<Stored_frame> face_curvature)
+    : tm_(tm), vpm_(vpm), vim_(vim), fim_(fim), face_curvature_(std::move(face_curvature)),
+      block_count_(num_vertices(tm) / block_size + 1), block_(new std::atomic<Block*>[block_count_]())
+  {}
+  ~Principal_direction_field()
   {
-    std::vector<float> weight(num_vertices(tm), 0.f);
-    for(auto f : faces(tm))
-    {
-      const halfedge_descriptor h = halfedge(f, tm);
-      const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
-                 c = Vec3::from(get(vpm, target(next(h, tm), tm)));
-      const Vec3 n = cross(b - a, c - a); // |n| = 2 area
-      const double area = 0.5 * norm(n);
-      const Principal_frame k = face_curvature[get(fim, f)].frame();
-      const Vec3 d_min = normalized(k.d_min), d_max = normalized(k.d_max);
-      Sym3 t;
-      t.add_outer(d_min, area);
-      t.add_outer(d_max, -area);
-      for(auto v : vertices_around_face(h, tm))
-      {
-        const std::size_t i = get(vim, v);
-        Vertex& x = vertex_[i];
-        const double add[6] = {t.xx, t.xy, t.xz, t.yy, t.yz, t.zz};
-        for(int j = 0; j < 6; ++j) x.tensor[j] += float(add[j]);
-        x.normal = Vec3(x.normal) + n;
-        x.cylindricity += float(area * (std::abs(k.k_max) - std::abs(k.k_min)));
-        x.curvature += float(area * std::abs(k.k_max));
-        weight[i] += float(area);
-      }
-    }
-    // stored as means over the faces of each vertex, with a unit normal
-    for(std::size_t i = 0; i < vertex_.size(); ++i)
-    {
-      Vertex& x = vertex_[i];
-      x.normal = normalized(Vec3(x.normal));
-      if(!(weight[i] > 0)) continue;
-      for(float& c : x.tensor) c /= weight[i];
-      x.cylindricity /= weight[i];
-      x.curvature /= weight[i];
-    }
+    for(std::size_t b = 0; b < block_count_; ++b) delete block_[b].load();
   }
+  Principal_direction_field(const Principal_direction_field&) = delete;
+  Principal_direction_field& operator=(const Principal_direction_field&) = delete;
 
   template <class FT>
   Direction_sample at(const CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT>& loc) const
   {
     const halfedge_descriptor h = halfedge(loc.first, tm_);
-    const std::size_t i[3] = {get(vim_, source(h, tm_)), get(vim_, target(h, tm_)), get(vim_, target(next(h, tm_), tm_))};
+    const vertex_descriptor corner[3] = {source(h, tm_), target(h, tm_), target(next(h, tm_), tm_)};
     Sym3 T;
     Vec3 n;
     double curvature = 0;
@@ -91,11 +72,11 @@ public:
     for(int k = 0; k < 3; ++k)
     {
       const double w = CGAL::to_double(loc.second[k]);
-      const Vertex& x = vertex_[i[k]];
+      const Vertex x = vertex(corner[k]);
       Sym3 t;
       t.xx = x.tensor[0]; t.xy = x.tensor[1]; t.xz = x.tensor[2]; t.yy = x.tensor[3]; t.yz = x.tensor[4]; t.zz = x.tensor[5];
       T.add(t, w);
-      n += Vec3(x.normal) * w;
+      n += Vec3(x.normal[0], x.normal[1], x.normal[2]) * w;
       s.cylindricity += w * x.cylindricity;
       curvature += w * x.curvature;
     }
@@ -121,13 +102,85 @@ private:
   // tensor, the cylindricity and |k_max|, and its unit normal
   struct Vertex
   {
-    float tensor[6] = {0, 0, 0, 0, 0, 0}; // xx, xy, xz, yy, yz, zz
-    Vec3f normal;
-    float cylindricity = 0, curvature = 0;
+    float tensor[6]; // xx, xy, xz, yy, yz, zz
+    float normal[3];
+    float cylindricity, curvature;
   };
+  enum : unsigned char { UNSET = 0, WRITING = 1, READY = 2 };
+  static constexpr std::size_t block_size = 64;
+  struct Block
+  {
+    Vertex vertex[block_size];
+    std::atomic<unsigned char> state[block_size]; // UNSET, WRITING, READY
+  };
+
+  Block& block_of(std::size_t i) const
+  {
+    std::atomic<Block*>& slot = block_[i / block_size];
+    Block* b = slot.load(std::memory_order_acquire);
+    if(b) return *b;
+    Block* fresh = new Block(); // zero: every entry UNSET
+    if(slot.compare_exchange_strong(b, fresh, std::memory_order_acq_rel)) return *fresh;
+    delete fresh; // another thread was first; b is its block
+    return *b;
+  }
+
+  Vertex vertex(vertex_descriptor v) const
+  {
+    const std::size_t i = get(vim_, v);
+    Block& b = block_of(i);
+    std::atomic<unsigned char>& state = b.state[i % block_size];
+    if(state.load(std::memory_order_acquire) == READY) return b.vertex[i % block_size];
+    const Vertex x = compute(v);
+    unsigned char expected = UNSET;
+    if(state.compare_exchange_strong(expected, WRITING, std::memory_order_acq_rel))
+    {
+      b.vertex[i % block_size] = x;
+      state.store(READY, std::memory_order_release);
+    }
+    return x;
+  }
+
+  Vertex compute(vertex_descriptor v) const
+  {
+    Sym3 t;
+    Vec3 normal;
+    double cylindricity = 0, curvature = 0, weight = 0;
+    for(face_descriptor f : faces_around_target(halfedge(v, tm_), tm_))
+    {
+      if(f == boost::graph_traits<TriangleMesh>::null_face()) continue;
+      const halfedge_descriptor h = halfedge(f, tm_);
+      const Vec3 a = Vec3::from(get(vpm_, source(h, tm_))), b = Vec3::from(get(vpm_, target(h, tm_))),
+                 c = Vec3::from(get(vpm_, target(next(h, tm_), tm_)));
+      const Vec3 n = cross(b - a, c - a); // |n| = 2 area
+      const double area = 0.5 * norm(n);
+      const Principal_frame k = face_curvature_[get(fim_, f)].frame();
+      t.add_outer(normalized(k.d_min), area);
+      t.add_outer(normalized(k.d_max), -area);
+      normal += n;
+      cylindricity += area * (std::abs(k.k_max) - std::abs(k.k_min));
+      curvature += area * std::abs(k.k_max);
+      weight += area;
+    }
+    // stored as means over the faces of the vertex, with a unit normal
+    const double w = weight > 0 ? 1 / weight : 1.;
+    const Vec3 u = normalized(normal);
+    Vertex x;
+    const double tensor[6] = {t.xx, t.xy, t.xz, t.yy, t.yz, t.zz};
+    for(int j = 0; j < 6; ++j) x.tensor[j] = float(tensor[j] * w);
+    x.normal[0] = float(u.x); x.normal[1] = float(u.y); x.normal[2] = float(u.z);
+    x.cylindricity = float(cylindricity * w);
+    x.curvature = float(curvature * w);
+    return x;
+  }
+
   const TriangleMesh& tm_;
+  VertexPointMap vpm_;
   VertexIndexMap vim_;
-  std::vector<Vertex> vertex_;
+  FaceIndexMap fim_;
+  std::vector<Stored_frame> face_curvature_;
+  std::size_t block_count_;
+  std::unique_ptr<std::atomic<Block*>[]> block_; // null until a vertex of the block is read
 };
 
 } // namespace internal
