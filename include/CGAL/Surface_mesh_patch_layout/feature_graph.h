@@ -144,8 +144,29 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
   auto region_of_face = [&](typename GT::face_descriptor f) { return f == GT::null_face() ? none : region[get(fim, f)]; };
   auto left = [&](halfedge_descriptor h) { return region_of_face(face(h, tm)); };
   auto right = [&](halfedge_descriptor h) { return region_of_face(face(opposite(h, tm), tm)); };
-  // a halfedge on the boundary of the region of its face
-  auto is_boundary = [&](halfedge_descriptor h) { return face(h, tm) != GT::null_face() && left(h) != right(h); };
+  // One pass over the edges, in memory order, finds the boundary halfedges (those on the
+  // boundary of the region of their face) and, per vertex, the boundary edges and border
+  // edges at it; the passes below then test a bit instead of looking up two regions.
+  std::vector<bool> boundary(num_halfedges(tm), false);
+  std::vector<unsigned char> boundary_edges_at(num_vertices(tm), 0); // saturates at 3: enough to tell
+  std::vector<bool> on_border(num_vertices(tm), false);
+  for(auto e : edges(tm))
+  {
+    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+    const std::size_t ends[2] = {get(vim, source(h, tm)), get(vim, target(h, tm))};
+    if(face(h, tm) == GT::null_face() || face(o, tm) == GT::null_face())
+    {
+      on_border[ends[0]] = on_border[ends[1]] = true;
+      boundary[get(him, h)] = face(h, tm) != GT::null_face();
+      boundary[get(him, o)] = face(o, tm) != GT::null_face();
+      continue;
+    }
+    if(left(h) == left(o)) continue;
+    boundary[get(him, h)] = boundary[get(him, o)] = true;
+    for(std::size_t v : ends)
+      if(boundary_edges_at[v] < 3) ++boundary_edges_at[v];
+  }
+  auto is_boundary = [&](halfedge_descriptor h) { return bool(boundary[get(him, h)]); };
   // the one of the two halfedges of a boundary edge that the graph stores
   auto is_canonical = [&](halfedge_descriptor h) { return is_boundary(h) && (right(h) == none || left(h) < right(h)); };
   // the boundary halfedge of the same region after h, around target(h)
@@ -161,32 +182,26 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
   graph.regions.resize(n_regions);
   for(auto f : faces(tm)) ++graph.regions[region[get(fim, f)]].number_of_faces;
 
-  // nodes
+  // nodes: where three boundary edges meet, or one meets the border
   std::vector<std::size_t> node_of(num_vertices(tm), none);
   for(vertex_descriptor v : vertices(tm))
   {
-    std::size_t boundary_edges = 0;
-    bool border = false;
+    const std::size_t i = get(vim, v);
+    if(boundary_edges_at[i] < (on_border[i] ? 1 : 3)) continue;
     std::vector<std::size_t> around;
     for(halfedge_descriptor h : halfedges_around_target(v, tm))
-    {
-      const bool h_border = face(h, tm) == GT::null_face() || face(opposite(h, tm), tm) == GT::null_face();
-      border = border || h_border;
-      if(!h_border && left(h) != right(h)) ++boundary_edges;
       if(face(h, tm) != GT::null_face()) around.push_back(left(h));
-    }
-    if(boundary_edges >= 3 || (border && boundary_edges >= 1))
-    {
-      std::sort(around.begin(), around.end());
-      around.erase(std::unique(around.begin(), around.end()), around.end());
-      node_of[get(vim, v)] = graph.nodes.size();
-      typename Graph::Node node;
-      node.vertex = v;
-      node.on_border = border;
-      node.regions = around;
-      graph.nodes.push_back(node);
-    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    node_of[i] = graph.nodes.size();
+    typename Graph::Node node;
+    node.vertex = v;
+    node.on_border = on_border[i];
+    node.regions = around;
+    graph.nodes.push_back(node);
   }
+  std::vector<bool>().swap(on_border);
+  std::vector<unsigned char>().swap(boundary_edges_at);
   auto node_at = [&](vertex_descriptor v) { return node_of[get(vim, v)]; };
 
   // edges: chains of canonical boundary halfedges, from node to node, then the loops
@@ -346,10 +361,13 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   for(std::size_t i = 0; i < initial.size(); ++i) initial[i] = flat.label[i] != no_region;
   std::vector<std::size_t> label = std::move(flat.label);
   const std::size_t n_initial = flat.count;
-  const double t = choose_parameter(get_parameter(np, internal_np::stability_threshold),
-                                    internal::median_stability_threshold(curv, area, label));
-  const std::size_t n = internal::grow_regions_impl(tm, fim, curv, area, internal::face_centroids(tm, vpm, fim),
+  const double half_typical = internal::median_stability_threshold(curv, area, label);
+  const double t = choose_parameter(get_parameter(np, internal_np::stability_threshold), half_typical);
+  const double typical = 2 * half_typical;
+  std::vector<float>().swap(flat.area); // not needed any more: the growing's memory peak is lower without it
+  const std::size_t n = internal::grow_regions_impl(flat.adjacency, curv, typical, internal::face_centroids(tm, vpm, fim),
                                                     n_initial, t, label);
+  internal::Face_adjacency().swap(flat.adjacency);
 
   Feature_graph<TriangleMesh> graph = internal::build_feature_graph(tm, fim, label, n);
   graph.flatness_threshold = tau;

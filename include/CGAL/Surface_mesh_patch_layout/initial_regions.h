@@ -9,6 +9,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_adjacency.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
@@ -53,22 +54,15 @@ inline double otsu_flatness_threshold(const std::vector<Face_k>& curv, const std
 
 // Labels the connected components of the flat faces (|k_max| < tau, adjacent across
 // edges); components of area below `min_area` are noise and get `no_region`.
-template <class TriangleMesh, class FaceIndexMap>
-std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Face_k>& curv,
-                                  const std::vector<float>& area, double tau, double min_area,
-                                  std::vector<std::size_t>& label)
+inline std::size_t label_flat_components(const Face_adjacency& adjacency, const std::vector<Face_k>& curv,
+                                         const std::vector<float>& area, double tau, double min_area,
+                                         std::vector<std::size_t>& label)
 {
-  typedef boost::graph_traits<TriangleMesh> GT;
-  const std::vector<typename GT::face_descriptor> face_of = [&] {
-    std::vector<typename GT::face_descriptor> v(num_faces(tm));
-    for(auto f : faces(tm)) v[get(fim, f)] = f;
-    return v;
-  }();
-  label.assign(num_faces(tm), no_region);
-  std::vector<char> visited(num_faces(tm), 0);
+  label.assign(adjacency.size(), no_region);
+  std::vector<char> visited(adjacency.size(), 0);
   std::vector<std::size_t> component, stack;
   std::size_t count = 0;
-  for(std::size_t seed = 0; seed < face_of.size(); ++seed)
+  for(std::size_t seed = 0; seed < adjacency.size(); ++seed)
   {
     if(visited[seed] || !(std::abs(curv[seed].k_max) < tau)) continue;
     component.clear();
@@ -81,13 +75,8 @@ std::size_t label_flat_components(const TriangleMesh& tm, FaceIndexMap fim, cons
       stack.pop_back();
       component.push_back(i);
       component_area += area[i];
-      for(auto h : halfedges_around_face(halfedge(face_of[i], tm), tm))
-      {
-        const auto g = face(opposite(h, tm), tm);
-        if(g == GT::null_face()) continue;
-        const std::size_t j = get(fim, g);
-        if(!visited[j] && std::abs(curv[j].k_max) < tau) { visited[j] = 1; stack.push_back(j); }
-      }
+      for(const Face_adjacency::Index j : adjacency[i])
+        if(j != Face_adjacency::none && !visited[j] && std::abs(curv[j].k_max) < tau) { visited[j] = 1; stack.push_back(j); }
     }
     if(component_area < min_area) continue;
     for(std::size_t i : component) label[i] = count;
@@ -105,6 +94,7 @@ struct Flat_parts
   double mean_edge = 0, tau = 0, min_area = 0;
   std::vector<std::size_t> label;
   std::size_t count = 0;
+  Face_adjacency adjacency; // the face neighbours the growing walks next
 };
 
 // Step 2 with the named parameters of detect_initial_regions(); `where` names the caller.
@@ -117,12 +107,13 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   check_input_mesh(tm, vpm, where);
   Flat_parts fp;
   fp.curvature = face_curvatures_of<Face_k>(tm, np);
+  fp.adjacency = Face_adjacency(tm, fim);
   fp.area = face_areas(tm, vpm, fim);
   fp.mean_edge = mean_edge_length(tm, vpm);
   fp.tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold),
                             otsu_flatness_threshold(fp.curvature, fp.area, fp.mean_edge));
   fp.min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * fp.mean_edge * fp.mean_edge);
-  fp.count = label_flat_components(tm, fim, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label);
+  fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label);
   return fp;
 }
 

@@ -67,24 +67,18 @@ inline Face_kind face_kind(const Face_k& c, double t)
 // then lets one front race along the ridge through whatever faces noise made lower
 // (invasion percolation), while with the path term the fronts cross the plateau at the
 // same pace and meet on its middle line. Ties are broken by insertion order.
-template <class TriangleMesh, class FaceIndexMap, class Allowed, class Feature>
-void grow_stage(const TriangleMesh& tm, FaceIndexMap fim,
-                const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_of,
-                const std::vector<Vec3f>& centroid, std::vector<std::size_t>& region, std::vector<float>& path,
-                const Allowed& allowed, const Feature& feature, double compactness)
+template <class Allowed, class Feature>
+void grow_stage(const Face_adjacency& adjacency, const std::vector<Vec3f>& centroid, std::vector<std::size_t>& region,
+                std::vector<float>& path, const Allowed& allowed, const Feature& feature, double compactness)
 {
-  typedef boost::graph_traits<TriangleMesh> GT;
   typedef std::tuple<double, std::uint64_t, std::size_t> Entry; // key, order, face
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   std::uint64_t order = 0;
   auto key = [&](std::size_t i) { return feature(i) + compactness * path[i]; };
   // only faces with a free neighbour can grow (the others would pop and do nothing)
   auto on_front = [&](std::size_t i) {
-    for(auto h : halfedges_around_face(halfedge(face_of[i], tm), tm))
-    {
-      const auto g = face(opposite(h, tm), tm);
-      if(g != GT::null_face() && region[get(fim, g)] == no_region) return true;
-    }
+    for(const Face_adjacency::Index j : adjacency[i])
+      if(j != Face_adjacency::none && region[j] == no_region) return true;
     return false;
   };
   for(std::size_t i = 0; i < region.size(); ++i)
@@ -93,12 +87,9 @@ void grow_stage(const TriangleMesh& tm, FaceIndexMap fim,
   {
     const std::size_t i = std::get<2>(queue.top());
     queue.pop();
-    for(auto h : halfedges_around_face(halfedge(face_of[i], tm), tm))
+    for(const Face_adjacency::Index j : adjacency[i])
     {
-      const auto g = face(opposite(h, tm), tm);
-      if(g == GT::null_face()) continue;
-      const std::size_t j = get(fim, g);
-      if(region[j] != no_region || !allowed(j)) continue;
+      if(j == Face_adjacency::none || region[j] != no_region || !allowed(j)) continue;
       region[j] = region[i];
       path[j] = float(path[i] + distance(centroid[i], centroid[j]));
       queue.emplace(key(j), order++, j);
@@ -113,17 +104,12 @@ void grow_stage(const TriangleMesh& tm, FaceIndexMap fim,
 //    keyed by |k_max|;
 // 4. faces no region reaches (a mesh component with no flat face) form one new region
 //    per connected set, with no initial faces.
-// Returns the number of regions.
-template <class TriangleMesh, class FaceIndexMap>
-std::size_t grow_regions_impl(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Face_k>& curv,
-                              const std::vector<float>& area, const std::vector<Vec3f>& centroid,
-                              std::size_t n_initial, double t,
-                              std::vector<std::size_t>& region, std::vector<Face_kind>* kinds = nullptr)
+// `typical` is the typical curvature of the free faces (twice
+// median_stability_threshold()). Returns the number of regions.
+inline std::size_t grow_regions_impl(const Face_adjacency& adjacency, const std::vector<Face_k>& curv, double typical,
+                                     const std::vector<Vec3f>& centroid, std::size_t n_initial, double t,
+                                     std::vector<std::size_t>& region)
 {
-  typedef boost::graph_traits<TriangleMesh> GT;
-  std::vector<typename GT::face_descriptor> face_of(num_faces(tm));
-  for(auto f : faces(tm)) face_of[get(fim, f)] = f;
-
   std::vector<Face_kind> kind(region.size());
   for(std::size_t i = 0; i < region.size(); ++i)
     kind[i] = region[i] != no_region ? Face_kind::INITIAL : face_kind(curv[i], t);
@@ -133,23 +119,19 @@ std::size_t grow_regions_impl(const TriangleMesh& tm, FaceIndexMap fim, const st
   // Compactness: a path of one mean edge length costs 5% of the typical curvature of the
   // free faces (of its square for |K_G|), more than curvature noise varies between
   // neighbours, far less than the curvature varies across a tangency zone.
-  const double typical = 2 * median_stability_threshold(curv, area, region);
   double mean_spacing = 0;
   std::size_t pairs = 0;
-  for(std::size_t i = 0; i < face_of.size(); ++i)
-    for(auto h : halfedges_around_face(halfedge(face_of[i], tm), tm))
-    {
-      const auto g = face(opposite(h, tm), tm);
-      if(g != GT::null_face()) { mean_spacing += distance(centroid[i], centroid[get(fim, g)]); ++pairs; }
-    }
+  for(std::size_t i = 0; i < adjacency.size(); ++i)
+    for(const Face_adjacency::Index j : adjacency[i])
+      if(j != Face_adjacency::none) { mean_spacing += distance(centroid[i], centroid[j]); ++pairs; }
   mean_spacing = pairs > 0 ? mean_spacing / double(pairs) : 1.;
   const double compactness = 0.05 * typical / mean_spacing;
   std::vector<float> path(region.size(), 0.f);
-  grow_stage(tm, fim, face_of, centroid, region, path, [&](std::size_t j) { return kind[j] == Face_kind::STABLE; },
+  grow_stage(adjacency, centroid, region, path, [&](std::size_t j) { return kind[j] == Face_kind::STABLE; },
              abs_k_max, compactness);
-  grow_stage(tm, fim, face_of, centroid, region, path, [&](std::size_t j) { return kind[j] == Face_kind::UNSTABLE; },
+  grow_stage(adjacency, centroid, region, path, [&](std::size_t j) { return kind[j] == Face_kind::UNSTABLE; },
              abs_gaussian, compactness * typical);
-  grow_stage(tm, fim, face_of, centroid, region, path, [](std::size_t) { return true; }, abs_k_max, compactness);
+  grow_stage(adjacency, centroid, region, path, [](std::size_t) { return true; }, abs_k_max, compactness);
 
   std::size_t n = n_initial;
   std::vector<std::size_t> stack;
@@ -162,17 +144,11 @@ std::size_t grow_regions_impl(const TriangleMesh& tm, FaceIndexMap fim, const st
     {
       const std::size_t i = stack.back();
       stack.pop_back();
-      for(auto h : halfedges_around_face(halfedge(face_of[i], tm), tm))
-      {
-        const auto g = face(opposite(h, tm), tm);
-        if(g == GT::null_face()) continue;
-        const std::size_t j = get(fim, g);
-        if(region[j] == no_region) { region[j] = n; stack.push_back(j); }
-      }
+      for(const Face_adjacency::Index j : adjacency[i])
+        if(j != Face_adjacency::none && region[j] == no_region) { region[j] = n; stack.push_back(j); }
     }
     ++n;
   }
-  if(kinds) kinds->swap(kind);
   return n;
 }
 
@@ -244,10 +220,11 @@ std::size_t grow_regions(const TriangleMesh& tm, FaceRegionMap region,
     if(r != no_region) n_initial = (std::max)(n_initial, r + 1);
   }
   const std::vector<float> area = internal::face_areas(tm, vpm, fim);
-  const double t = choose_parameter(get_parameter(np, internal_np::stability_threshold),
-                                    internal::median_stability_threshold(curv, area, label));
-  const std::size_t n = internal::grow_regions_impl(tm, fim, curv, area, internal::face_centroids(tm, vpm, fim),
-                                                    n_initial, t, label);
+  const double half_typical = internal::median_stability_threshold(curv, area, label);
+  const double t = choose_parameter(get_parameter(np, internal_np::stability_threshold), half_typical);
+  const double typical = 2 * half_typical;
+  const std::size_t n = internal::grow_regions_impl(internal::Face_adjacency(tm, fim), curv, typical,
+                                                    internal::face_centroids(tm, vpm, fim), n_initial, t, label);
   for(auto f : faces(tm)) put(region, f, label[get(fim, f)]);
   return n;
 }

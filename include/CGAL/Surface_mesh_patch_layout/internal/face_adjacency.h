@@ -1,0 +1,65 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FACE_ADJACENCY_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FACE_ADJACENCY_H
+
+#include <CGAL/boost/graph/iterator.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+namespace internal {
+
+// The three neighbours of every face of a triangle mesh, by face index (`none` across the
+// border), in one array of 12 bytes per face. The flat components and the region growing
+// walk from face to face over the whole mesh several times; through the halfedge
+// structure every step costs three or four lookups, and on a mesh that is not stored in
+// a spatial order (a mesher's output) each of them misses the cache. Built once, in one
+// pass over the faces in memory order.
+class Face_adjacency
+{
+public:
+  typedef std::uint32_t Index;
+  static constexpr Index none = std::numeric_limits<Index>::max();
+
+  Face_adjacency() = default;
+  template <class TriangleMesh, class FaceIndexMap>
+  Face_adjacency(const TriangleMesh& tm, FaceIndexMap fim)
+  {
+    typedef boost::graph_traits<TriangleMesh> GT;
+    if(num_faces(tm) >= std::size_t(none))
+      throw std::length_error("Surface_mesh_patch_layout: more than 2^32 - 1 faces");
+    neighbors_.resize(num_faces(tm));
+    for(auto f : faces(tm))
+    {
+      std::array<Index, 3>& n = neighbors_[get(fim, f)];
+      int k = 0;
+      for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+      {
+        const auto g = face(opposite(h, tm), tm);
+        n[k++] = g == GT::null_face() ? none : Index(get(fim, g));
+      }
+    }
+  }
+
+  std::size_t size() const { return neighbors_.size(); }
+  void swap(Face_adjacency& other) { neighbors_.swap(other.neighbors_); }
+  // the neighbours of face i across its three edges, in the order of its halfedges
+  const std::array<Index, 3>& operator[](std::size_t i) const { return neighbors_[i]; }
+
+private:
+  std::vector<std::array<Index, 3>> neighbors_;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif
