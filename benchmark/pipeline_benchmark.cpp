@@ -166,7 +166,8 @@ std::unique_ptr<Part> load(const std::string& path)
     for(auto f : p->mesh.faces())
       if(p->initial[f] == r) p->graph.regions[r].initial_faces.push_back(f);
   p->curves = PL::smooth_feature_curves(p->mesh, p->graph, CGAL::parameters::face_curvature_map(fmap(*p)));
-  p->layout = PL::compute_patch_layout(p->mesh, p->graph, p->curves, CGAL::parameters::face_curvature_map(fmap(*p)));
+  p->layout = PL::compute_patch_layout(p->mesh, p->graph, p->curves,
+                                       CGAL::parameters::face_curvature_map(fmap(*p)).face_region_map(rmap(p->region, p->mesh)));
   return p;
 }
 
@@ -179,7 +180,7 @@ void whole_pipeline(Mesh& m)
   PL::estimate_face_principal_curvatures(m, fcm);
   std::vector<std::size_t> r(m.number_of_faces());
   auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm));
-  auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm));
+  auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm).face_region_map(rmap(r, m)));
   std::vector<PL::Principal_curvatures<K>>().swap(curvature); // the cut needs no curvatures
   auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
   auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
@@ -316,7 +317,8 @@ int main(int argc, char** argv)
       benchmark::DoNotOptimize(curves.data());
     });
     register_stage("6_patch_layout", p, [](Part& q) {
-      auto layout = PL::compute_patch_layout(q.mesh, q.graph, q.curves, CGAL::parameters::face_curvature_map(fmap(q)));
+      auto layout = PL::compute_patch_layout(q.mesh, q.graph, q.curves,
+                                             CGAL::parameters::face_curvature_map(fmap(q)).face_region_map(rmap(q.region, q.mesh)));
       benchmark::DoNotOptimize(layout.curves.data());
     });
     const auto fresh_copy = [](Part& q) { q.work = q.mesh; };

@@ -82,8 +82,9 @@ void score_ours(const std::string& name, const Part& p)
   Mesh m = p.mesh;
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::size_t> region(m.number_of_faces());
-  const auto graph = PL::compute_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
-  const auto layout = PL::compute_patch_layout(m, graph);
+  const auto region_map = boost::make_iterator_property_map(region.begin(), get(boost::face_index, m));
+  const auto graph = PL::compute_feature_graph(m, region_map);
+  const auto layout = PL::compute_patch_layout(m, graph, CGAL::parameters::face_region_map(region_map));
   auto patch = m.add_property_map<face_descriptor, std::size_t>("f:patch").first;
   auto type = m.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
   auto source = m.add_property_map<face_descriptor, std::size_t>("f:source").first;

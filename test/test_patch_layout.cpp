@@ -283,6 +283,36 @@ TEST(PatchLayout, BadParametersThrow)
   EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, too_few), PL::Invalid_input);
 }
 
+TEST(PatchLayout, FaceRegionMapGivesTheLayoutOfTheGraph)
+{
+  // the regions the feature graph was computed with, given instead of recovered from the
+  // graph: the same layout; a map of other regions is refused
+  const cad::Part p = cad::load("small_bracket");
+  std::vector<std::size_t> region(p.mesh.number_of_faces());
+  const auto region_map = boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh));
+  const Graph g = PL::compute_feature_graph(p.mesh, region_map);
+  const auto curves = PL::smooth_feature_curves(p.mesh, g);
+  const Layout recovered = PL::compute_patch_layout(p.mesh, g, curves);
+  const Layout given = PL::compute_patch_layout(p.mesh, g, curves, CGAL::parameters::face_region_map(region_map));
+  ASSERT_EQ(given.curves.size(), recovered.curves.size());
+  ASSERT_EQ(given.cells.size(), recovered.cells.size());
+  for(std::size_t i = 0; i < given.curves.size(); ++i)
+  {
+    ASSERT_EQ(given.curves[i].locations.size(), recovered.curves[i].locations.size()) << "curve " << i;
+    for(std::size_t k = 0; k < given.curves[i].locations.size(); ++k)
+      EXPECT_EQ(given.curves[i].locations[k].first, recovered.curves[i].locations[k].first);
+  }
+  // two faces of two regions swapped: the sizes of the regions stay right
+  std::vector<std::size_t> other = region;
+  std::swap(other[std::size_t(g.regions[0].initial_faces.front())], other[std::size_t(g.regions[1].initial_faces.front())]);
+  EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, curves, CGAL::parameters::face_region_map(
+                 boost::make_iterator_property_map(other.begin(), get(boost::face_index, p.mesh)))), PL::Invalid_input);
+  std::vector<std::size_t> out_of_range = region;
+  out_of_range[7] = g.regions.size();
+  EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, curves, CGAL::parameters::face_region_map(
+                 boost::make_iterator_property_map(out_of_range.begin(), get(boost::face_index, p.mesh)))), PL::Invalid_input);
+}
+
 TEST(PatchLayout, OffsetNodesSplitWhereFeatureEdgesRunStraightOn)
 {
   // the gable roof's two fillets meet the front (and the back) face at about 160 degrees:

@@ -135,7 +135,9 @@ Layout compute_layout(const Mesh& mesh, const Curvature_result& c, const Feature
                       const std::vector<Feature_curve>& curves)
 {
   auto fcm = boost::make_iterator_property_map(c.face.begin(), get(boost::face_index, mesh));
+  auto region_map = boost::make_iterator_property_map(fg.region.begin(), get(boost::face_index, mesh));
   return PL::compute_patch_layout(mesh, fg.graph, curves, CGAL::parameters::face_curvature_map(fcm)
+                                                     .face_region_map(region_map)
                                                      .concurrency_tag(CGAL::Parallel_if_available_tag()));
 }
 

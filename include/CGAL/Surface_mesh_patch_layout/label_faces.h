@@ -114,6 +114,82 @@ std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh&
   return sides;
 }
 
+// Labels the faces that the flood from the curves left unlabelled (`unlabelled` in
+// `label`, a read-write map from faces to 32-bit cells): those of a mesh component that
+// no layout curve crosses. Such a component takes the face patch of the region of its
+// initial faces; one with none, the most common cell around it; on a part with no flat
+// face at all, the face patch of the first region without cells. `source` maps each face
+// of `tm` to the index of the face of the graph's mesh it lies in (the identity, or the
+// input face of a face of the cut mesh).
+template <class TriangleMesh, class FT, class LabelMap, class SourceMap>
+void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                           const Patch_layout<TriangleMesh, FT>& layout, LabelMap label, SourceMap source)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  const std::size_t none = Patch_layout<TriangleMesh, FT>::none;
+  const std::uint32_t unlabelled = std::numeric_limits<std::uint32_t>::max(), visiting = unlabelled - 1;
+  bool any = false;
+  for(face_descriptor f : faces(tm)) if(get(label, f) == unlabelled) { any = true; break; }
+  if(!any) return; // the usual case: the flood reached every face
+
+  std::map<std::size_t, std::size_t> face_patch_of_region;
+  for(std::size_t i = 0; i < layout.cells.size(); ++i)
+    if(layout.cells[i].type == Cell_type::FACE_PATCH) face_patch_of_region[layout.cells[i].source] = i;
+  // the region of the initial faces, by source face (the initial faces are faces of the
+  // graph's mesh; a face split by a cut keeps its descriptor for one of its pieces)
+  std::size_t sources = 0;
+  for(face_descriptor f : faces(tm)) sources = (std::max)(sources, std::size_t(get(source, f)) + 1);
+  std::vector<std::uint32_t> region(sources, unlabelled);
+  for(std::size_t r = 0; r < graph.regions.size(); ++r)
+    for(face_descriptor f : graph.regions[r].initial_faces) region[get(source, f)] = std::uint32_t(r);
+  auto region_of = [&](face_descriptor f) -> std::size_t { const std::uint32_t r = region[get(source, f)]; return r == unlabelled ? none : r; };
+  for(face_descriptor f : faces(tm))
+  {
+    if(get(label, f) != unlabelled) continue;
+    std::vector<face_descriptor> component(1, f), stack(1, f);
+    put(label, f, visiting);
+    std::size_t r = region_of(f);
+    while(!stack.empty())
+    {
+      const face_descriptor x = stack.back();
+      stack.pop_back();
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(x, tm), tm))
+      {
+        const face_descriptor g = face(opposite(h, tm), tm);
+        if(g == GT::null_face() || get(label, g) != unlabelled) continue;
+        put(label, g, visiting);
+        if(r == none) r = region_of(g);
+        component.push_back(g);
+        stack.push_back(g);
+      }
+    }
+    std::size_t cell = none;
+    if(r != none)
+    {
+      auto it = face_patch_of_region.find(r);
+      if(it != face_patch_of_region.end()) cell = it->second;
+    }
+    if(cell == none) // enclosed by faces that are labelled: the most common cell around it
+    {
+      std::map<std::size_t, int> around;
+      for(face_descriptor x : component)
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(x, tm), tm))
+        {
+          const face_descriptor g = face(opposite(h, tm), tm);
+          if(g != GT::null_face() && get(label, g) < layout.cells.size()) ++around[get(label, g)];
+        }
+      int most = 0;
+      for(const auto& a : around) if(a.second > most) { most = a.second; cell = a.first; }
+    }
+    if(cell == none) // no flat face at all: the face patch of the first region without cells
+      for(const auto& fp : face_patch_of_region)
+        if(layout.cells[fp.second].boundary.empty()) { cell = fp.second; break; }
+    for(face_descriptor g : component) put(label, g, cell == none ? unlabelled : std::uint32_t(cell));
+  }
+}
+
 // Keeps the largest connected piece of every cell; the other pieces (slivers left where
 // curves meet at a sharp angle or where a snap moved a crossing) join the neighbouring
 // cell they share most edges with. `label` maps faces to cells.
@@ -178,12 +254,11 @@ void keep_cells_connected(const TriangleMesh& tm, LabelOf& label)
 
 namespace internal {
 
-// label_faces_with_patch_layout(); with `whole_cells` false, the pieces of a cell that
-// the sampling leaves apart stay so (for a caller that joins them after a cut anyway)
+// label_faces_with_patch_layout()
 template <class TriangleMesh, class FT, class FacePatchMap, class FaceTypeMap, class NamedParameters>
 void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
                  const Patch_layout<TriangleMesh, FT>& layout, FacePatchMap face_patch, FaceTypeMap face_type,
-                 const NamedParameters& np, bool whole_cells)
+                 const NamedParameters& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -305,53 +380,10 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
       queue.push_back(g);
     }
   }
-  // faces no curve bounds (a component with no layout curve): the face patch of their region
-  {
-    std::vector<std::uint32_t> region(num_faces(tm), unlabelled);
-    for(std::size_t r = 0; r < graph.regions.size(); ++r)
-      for(face_descriptor f : graph.regions[r].initial_faces) region[get(fim, f)] = std::uint32_t(r);
-    auto region_of = [&](face_descriptor f) -> std::size_t { const std::uint32_t r = region[get(fim, f)]; return r == unlabelled ? none : r; };
-    for(face_descriptor f : faces(tm))
-    {
-      if(label[get(fim, f)] != unlabelled) continue;
-      std::vector<face_descriptor> component(1, f), stack(1, f);
-      label[get(fim, f)] = visiting;
-      std::size_t r = region_of(f);
-      while(!stack.empty())
-      {
-        const face_descriptor x = stack.back();
-        stack.pop_back();
-        for(halfedge_descriptor h : halfedges_around_face(halfedge(x, tm), tm))
-        {
-          const face_descriptor g = face(opposite(h, tm), tm);
-          if(g == GT::null_face() || label[get(fim, g)] != unlabelled) continue;
-          label[get(fim, g)] = visiting;
-          if(r == none) r = region_of(g);
-          component.push_back(g);
-          stack.push_back(g);
-        }
-      }
-      std::size_t cell = r != none ? find(face_patch_of_region, r) : none;
-      if(cell == none) // enclosed by faces that are labelled: the most common cell around it
-      {
-        std::map<std::size_t, int> around;
-        for(face_descriptor x : component)
-          for(halfedge_descriptor h : halfedges_around_face(halfedge(x, tm), tm))
-          {
-            const face_descriptor g = face(opposite(h, tm), tm);
-            if(g != GT::null_face() && label[get(fim, g)] < layout.cells.size()) ++around[label[get(fim, g)]];
-          }
-        int most = 0;
-        for(const auto& a : around) if(a.second > most) { most = a.second; cell = a.first; }
-      }
-      if(cell == none) // no flat face at all: the face patch of the first region without cells
-        for(const auto& fp : face_patch_of_region)
-          if(layout.cells[fp.second].boundary.empty()) { cell = fp.second; break; }
-      for(face_descriptor g : component) label[get(fim, g)] = cell == none ? unlabelled : std::uint32_t(cell);
-    }
-  }
+  // faces no curve bounds (a component with no layout curve)
+  label_unreached_faces(tm, graph, layout, boost::make_iterator_property_map(label.begin(), fim), fim);
   auto label_of = [&](face_descriptor f) -> std::uint32_t& { return label[get(fim, f)]; };
-  if(whole_cells) keep_cells_connected(tm, label_of);
+  keep_cells_connected(tm, label_of);
   for(face_descriptor f : faces(tm))
   {
     const std::uint32_t l = label[get(fim, f)];
@@ -391,7 +423,7 @@ void label_faces_with_patch_layout(const TriangleMesh& tm, const Feature_graph<T
                                    const Patch_layout<TriangleMesh, FT>& layout, FacePatchMap face_patch,
                                    FaceTypeMap face_type, const NamedParameters& np = parameters::default_values())
 {
-  internal::label_faces(tm, graph, layout, face_patch, face_type, np, true);
+  internal::label_faces(tm, graph, layout, face_patch, face_type, np);
 }
 
 } // namespace Surface_mesh_patch_layout

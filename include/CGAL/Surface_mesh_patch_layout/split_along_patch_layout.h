@@ -91,8 +91,8 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
   auto P = [&](vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
 
-  // ---- before any change: input face indices, the labels of the input faces, the
-  // sides of the curves, and every curve as a chain of vertex and edge crossings
+  // ---- before any change: input face indices, the sides of the curves, and every
+  // curve as a chain of vertex and edge crossings
   // the index of every input face, in face order; it becomes the source of the faces cut from it
   // (32 bits: the input checks bound the number of faces)
   auto origin_map = get(CGAL::dynamic_face_property_t<std::uint32_t>(), tm);
@@ -100,13 +100,6 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     std::uint32_t i = 0;
     for(face_descriptor f : faces(tm)) put(origin_map, f, i++);
   }
-  std::vector<std::uint32_t> input_label(num_faces(tm));
-  std::vector<Cell_type> input_type(num_faces(tm));
-  // (the faces the flood from the curves below does not reach take these; the cells are
-  // made whole once, after the cut)
-  label_faces(tm, graph, layout, boost::make_iterator_property_map(input_label.begin(), origin_map),
-              boost::make_iterator_property_map(input_type.begin(), origin_map),
-              CGAL::parameters::face_index_map(origin_map), false);
   const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, CGAL::parameters::default_values());
 
   // a crossing: a vertex, or a point on an edge (halfedge h, at parameter t from source(h));
@@ -397,8 +390,8 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
       if(!get(constrained, edge(h, tm))) seed(face(opposite(h, tm), tm), get(label_map, f));
   }
-  for(face_descriptor f : faces(tm))
-    if(get(label_map, f) == unlabelled) put(label_map, f, input_label[origin[f]]);
+  // faces of a mesh component that no curve crosses
+  label_unreached_faces(tm, graph, layout, label_map, origin_map);
   struct Label_ref
   {
     decltype(label_map)* map;

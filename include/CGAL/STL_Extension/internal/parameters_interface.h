@@ -26,6 +26,7 @@ CGAL_add_named_parameter(smoothing_step_size_t, smoothing_step_size, smoothing_s
 // patch layout
 CGAL_add_named_parameter(convolution_support_t, convolution_support, convolution_support)
 CGAL_add_named_parameter(node_split_angle_t, node_split_angle, node_split_angle)
+CGAL_add_named_parameter(face_region_map_t, face_region_map, face_region_map)
 // parallelism (CGAL::Sequential_tag, CGAL::Parallel_tag or CGAL::Parallel_if_available_tag)
 CGAL_add_named_parameter(concurrency_tag_t, concurrency_tag, concurrency_tag)
 // caller-provided face curvatures (face -> Principal_curvatures) for the feature graph

@@ -37,48 +37,54 @@ void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* wh
   const auto him = CGAL::get_initialized_halfedge_index_map(tm);
   const auto fim = CGAL::get_initialized_face_index_map(tm);
   const std::size_t nv = num_vertices(tm), nh = num_halfedges(tm), nf = num_faces(tm);
-  std::size_t iv = 0, ih = 0, jf = 0;
-  bool indices_in_range = true;
-  for(auto v : vertices(tm)) { ++iv; if(std::size_t(get(vim, v)) >= nv) indices_in_range = false; }
-  for(auto h : halfedges(tm)) { ++ih; if(std::size_t(get(him, h)) >= nh) indices_in_range = false; }
-  for(auto f : faces(tm)) { ++jf; if(std::size_t(get(fim, f)) >= nf) indices_in_range = false; }
-  if(!indices_in_range || iv != nv || ih != nh || jf != nf)
-    throw Invalid_input(w + ": the mesh has removed elements still in its arrays (Surface_mesh::collect_garbage())");
-  // one pass over the faces: triangles, and their area (meaningful once all are triangles)
+  // one pass over each kind of element (the checks below are in the order of their
+  // messages; on a large mesh every pass costs a sweep over memory)
+  std::size_t iv = 0, ih = 0, jf = 0, isolated = 0;
+  bool indices_in_range = true, finite = true;
+  for(auto v : vertices(tm))
+  {
+    ++iv;
+    if(std::size_t(get(vim, v)) >= nv) indices_in_range = false;
+    if(!is_finite(Vec3::from(get(vpm, v)))) finite = false;
+    if(halfedge(v, tm) == Graph_traits::null_halfedge()) ++isolated;
+  }
+  // a vertex is non-manifold when its faces form more than one fan: fewer halfedges
+  // around it than point to it, or more than one border halfedge pointing to it
+  std::vector<std::uint32_t> incoming(nv, 0);
+  std::vector<std::uint8_t> incoming_border(nv, 0);
+  for(auto h : halfedges(tm))
+  {
+    ++ih;
+    const std::size_t t = get(vim, target(h, tm));
+    if(std::size_t(get(him, h)) >= nh || t >= nv) { indices_in_range = false; continue; }
+    ++incoming[t];
+    if(face(h, tm) == Graph_traits::null_face() && incoming_border[t] < 2) ++incoming_border[t];
+  }
+  // triangles, and their area (meaningful once all are triangles)
   bool triangles = true;
   std::size_t degenerate = 0;
   for(auto f : faces(tm))
   {
+    ++jf;
+    if(std::size_t(get(fim, f)) >= nf) indices_in_range = false;
+    if(!triangles) continue;
     const auto h = halfedge(f, tm), h1 = next(h, tm), h2 = next(h1, tm);
-    if(next(h2, tm) != h || h1 == h || h2 == h) { triangles = false; break; }
+    if(next(h2, tm) != h || h1 == h || h2 == h) { triangles = false; continue; }
     const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
                c = Vec3::from(get(vpm, target(h1, tm)));
     const double longest = std::max({squared_distance(a, b), squared_distance(b, c), squared_distance(c, a)});
     // zero area up to rounding: the height on the longest edge below 1e-10 of its length
     if(!(squared_norm(cross(b - a, c - a)) > 1e-20 * longest * longest)) ++degenerate;
   }
+  if(!indices_in_range || iv != nv || ih != nh || jf != nf)
+    throw Invalid_input(w + ": the mesh has removed elements still in its arrays (Surface_mesh::collect_garbage())");
   if(!triangles)
     throw Invalid_input(w + ": the mesh is not a triangle mesh (CGAL::Polygon_mesh_processing::triangulate_faces)");
-  std::size_t isolated = 0;
-  for(auto v : vertices(tm))
-  {
-    if(!is_finite(Vec3::from(get(vpm, v))))
-      throw Invalid_input(w + ": the mesh has a vertex with a non-finite coordinate");
-    if(halfedge(v, tm) == Graph_traits::null_halfedge()) ++isolated;
-  }
+  if(!finite)
+    throw Invalid_input(w + ": the mesh has a vertex with a non-finite coordinate");
   if(isolated > 0)
     throw Invalid_input(w + ": the mesh has " + std::to_string(isolated) +
                         " isolated vertices (CGAL::Polygon_mesh_processing::remove_isolated_vertices)");
-  // a vertex is non-manifold when its faces form more than one fan: fewer halfedges
-  // around it than point to it, or more than one border halfedge pointing to it
-  std::vector<std::uint32_t> incoming(num_vertices(tm), 0);
-  std::vector<std::uint8_t> incoming_border(num_vertices(tm), 0);
-  for(auto h : halfedges(tm))
-  {
-    const std::size_t t = get(vim, target(h, tm));
-    ++incoming[t];
-    if(face(h, tm) == Graph_traits::null_face() && incoming_border[t] < 2) ++incoming_border[t];
-  }
   std::size_t non_manifold = 0;
   for(auto v : vertices(tm))
     if(incoming_border[get(vim, v)] > 1 || std::size_t(halfedges_around_target(v, tm).size()) != incoming[get(vim, v)])

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/corner_arc.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/lazy_vertex_values.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/straightest_geodesic.h>
@@ -27,6 +28,7 @@
 #include <queue>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -81,25 +83,23 @@ public:
 
   Layout_builder(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim, const Graph& graph,
                  const std::vector<Curve_in>& feature_curves, const std::vector<Face_k>& face_curvature,
-                 double support, double split_angle, const Surface_projection<TriangleMesh, VertexPointMap, GT>& projection)
+                 double support, double split_angle, const Surface_projection<TriangleMesh, VertexPointMap, GT>& projection,
+                 std::vector<std::size_t> region = {})
     : tm_(tm), vpm_(vpm), vim_(vim), fim_(fim), graph_(graph), feature_curves_(feature_curves),
-      support_(support), split_angle_(split_angle), projection_(projection), walker_(tm, vpm), cutter_(tm, vpm)
+      support_(support), split_angle_(split_angle), projection_(projection), walker_(tm, vpm), cutter_(tm, vpm),
+      vertex_k_(num_vertices(tm))
   {
-    // |k_max| per vertex (area-weighted mean of its faces), interpolated inside faces
-    vertex_k_.assign(num_vertices(tm), 0.);
-    std::vector<double> weight(num_vertices(tm), 0.);
-    for(face_descriptor f : faces(tm))
+    abs_k_max_.resize(face_curvature.size());
+    for(std::size_t i = 0; i < face_curvature.size(); ++i) abs_k_max_[i] = std::abs(face_curvature[i].k_max);
+    // the regions of the faces: the caller's (by face index), or recovered from the graph
+    if(region.empty()) label_regions();
+    else
     {
-      const double a = face_area(f);
-      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm), tm))
-      {
-        vertex_k_[get(vim, v)] += a * std::abs(face_curvature[get(fim, f)].k_max);
-        weight[get(vim, v)] += a;
-      }
+      region_.swap(region);
+      initial_.assign(num_faces(tm_), 0);
+      for(const auto& r : graph_.regions)
+        for(face_descriptor f : r.initial_faces) initial_[get(fim_, f)] = 1;
     }
-    for(std::size_t i = 0; i < weight.size(); ++i)
-      if(weight[i] > 0) vertex_k_[i] /= weight[i];
-    label_regions();
     mean_edge_ = 0;
     for(auto e : edges(tm)) mean_edge_ += distance(point(source(halfedge(e, tm), tm)), point(target(halfedge(e, tm), tm)));
     mean_edge_ /= double(std::max<std::size_t>(1, num_edges(tm)));
@@ -137,11 +137,28 @@ private:
     const halfedge_descriptor h = halfedge(f, tm_);
     return 0.5 * norm(cross(point(target(h, tm_)) - point(source(h, tm_)), point(target(next(h, tm_), tm_)) - point(source(h, tm_))));
   }
+  // |k_max| at vertex v: the area-weighted mean over its faces (computed when first
+  // read: the rays and searches read it only near the curves)
+  double vertex_k(vertex_descriptor v) const
+  {
+    return vertex_k_.get(get(vim_, v), [&] {
+      double k = 0, weight = 0;
+      for(face_descriptor f : faces_around_target(halfedge(v, tm_), tm_))
+      {
+        if(f == Graph_traits::null_face()) continue;
+        const double a = face_area(f);
+        k += a * abs_k_max_[get(fim_, f)];
+        weight += a;
+      }
+      return weight > 0 ? k / weight : 0.;
+    });
+  }
+  // interpolated inside a face
   double k_at(const Face_location& l) const
   {
     const auto c = walker_.corners(l.first);
     double k = 0;
-    for(int i = 0; i < 3; ++i) k += CGAL::to_double(l.second[i]) * vertex_k_[get(vim_, c[i])];
+    for(int i = 0; i < 3; ++i) k += CGAL::to_double(l.second[i]) * vertex_k(c[i]);
     return k;
   }
   std::size_t region_of(face_descriptor f) const { return region_[get(fim_, f)]; }
@@ -201,7 +218,7 @@ private:
   // or of the edges of the node that bound r.
   double flat_threshold(std::size_t n, std::size_t r) const
   {
-    double k = vertex_k_[get(vim_, graph_.nodes[n].vertex)];
+    double k = vertex_k(graph_.nodes[n].vertex);
     for(std::size_t e : graph_.nodes[n].edges)
     {
       const auto& edge = graph_.edges[e];
@@ -220,7 +237,7 @@ private:
       in_region = true;
       initial = initial || initial_[get(fim_, f)];
     }
-    return in_region && (initial || vertex_k_[get(vim_, v)] < flat);
+    return in_region && (initial || vertex_k(v) < flat);
   }
 
   Face_location location_of_vertex_in_region(vertex_descriptor v, std::size_t r) const
@@ -286,33 +303,32 @@ private:
   // Dijkstra on the mesh graph from v to the nearest vertex of the flat part of region r.
   vertex_descriptor nearest_flat_vertex(vertex_descriptor v, std::size_t r, double flat) const
   {
-    std::map<std::size_t, double> dist;
+    // by vertex index: the distance so far and the vertex (a hash map: the search covers
+    // a fillet radius around the node, thousands of vertices on a fine mesh)
+    std::unordered_map<std::size_t, std::pair<double, vertex_descriptor>> reached;
     typedef std::pair<double, std::size_t> Entry;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-    std::map<std::size_t, vertex_descriptor> vertex_of;
-    dist[get(vim_, v)] = 0;
-    vertex_of[get(vim_, v)] = v;
+    reached[get(vim_, v)] = {0., v};
     queue.emplace(0., get(vim_, v));
     const double limit = 1e3 * mean_edge_;
     while(!queue.empty())
     {
       const Entry top = queue.top();
       queue.pop();
-      if(top.first > dist[top.second]) continue;
-      const vertex_descriptor u = vertex_of[top.second];
+      const auto& at = reached[top.second];
+      if(top.first > at.first) continue;
+      const vertex_descriptor u = at.second;
       if(flat_vertex(u, r, flat)) return u;
       if(top.first > limit) break;
       for(halfedge_descriptor h : halfedges_around_target(halfedge(u, tm_), tm_))
       {
         const vertex_descriptor w = source(h, tm_);
         const double d = top.first + distance(point(u), point(w));
-        const std::size_t iw = get(vim_, w);
-        auto it = dist.find(iw);
-        if(it == dist.end() || d < it->second)
+        auto it = reached.emplace(get(vim_, w), std::make_pair(std::numeric_limits<double>::infinity(), w)).first;
+        if(d < it->second.first)
         {
-          dist[iw] = d;
-          vertex_of[iw] = w;
-          queue.emplace(d, iw);
+          it->second.first = d;
+          queue.emplace(d, it->first);
         }
       }
     }
@@ -765,7 +781,7 @@ private:
       reached = reached || region_of(f) == r;
       if(reached && region_of(f) != r && region_of(f) != none) return false;
       const auto c = walker_.corners(f);
-      const double k0 = vertex_k_[get(vim_, c[0])], k1 = vertex_k_[get(vim_, c[1])], k2 = vertex_k_[get(vim_, c[2])];
+      const double k0 = vertex_k(c[0]), k1 = vertex_k(c[1]), k2 = vertex_k(c[2]);
       cut_next = region_of(f) == r && std::max(k0, std::max(k1, k2)) < 0.5 * seen;
       seen = std::max(seen, std::min(k0, std::min(k1, k2)));
       last_walked = f;
@@ -1123,7 +1139,9 @@ private:
   Straightest_geodesic<TriangleMesh, VertexPointMap, FT> walker_;
   Plane_cut<TriangleMesh, VertexPointMap, FT> cutter_;
 
-  std::vector<double> vertex_k_, kappa_;
+  std::vector<float> abs_k_max_;                   // |k_max| by face index
+  Lazy_vertex_values<double> vertex_k_;            // see vertex_k()
+  std::vector<double> kappa_;
   std::vector<std::size_t> region_;
   std::vector<char> initial_;
   double mean_edge_ = 0;

@@ -4,15 +4,14 @@
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_PRINCIPAL_DIRECTION_FIELD_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_PRINCIPAL_DIRECTION_FIELD_H
 
+#include <CGAL/Surface_mesh_patch_layout/internal/lazy_vertex_values.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/iterator.h>
 
-#include <atomic>
 #include <cmath>
-#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -35,11 +34,7 @@ struct Direction_sample
 // alignment energy jump whenever a curve vertex crosses an edge.
 //
 // The smoothing reads the field only near the feature curves, a small part of the mesh:
-// each vertex's entry is computed the first time it is read (from its own faces, so the
-// result does not depend on the order of the reads) and kept, in blocks of consecutive
-// vertices allocated when first needed. Reads may come from several threads at once:
-// blocks and entries are published atomically, and a thread that finds an entry being
-// written by another computes it for itself.
+// each vertex's entry is computed from its own faces the first time it is read.
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap>
 class Principal_direction_field
 {
@@ -50,15 +45,8 @@ public:
 
   Principal_direction_field(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
                             std::vector<Stored_frame> face_curvature)
-    : tm_(tm), vpm_(vpm), vim_(vim), fim_(fim), face_curvature_(std::move(face_curvature)),
-      block_count_(num_vertices(tm) / block_size + 1), block_(new std::atomic<Block*>[block_count_]())
+    : tm_(tm), vpm_(vpm), vim_(vim), fim_(fim), face_curvature_(std::move(face_curvature)), vertex_(num_vertices(tm))
   {}
-  ~Principal_direction_field()
-  {
-    for(std::size_t b = 0; b < block_count_; ++b) delete block_[b].load();
-  }
-  Principal_direction_field(const Principal_direction_field&) = delete;
-  Principal_direction_field& operator=(const Principal_direction_field&) = delete;
 
   template <class FT>
   Direction_sample at(const CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT>& loc) const
@@ -106,40 +94,7 @@ private:
     float normal[3];
     float cylindricity, curvature;
   };
-  enum : unsigned char { UNSET = 0, WRITING = 1, READY = 2 };
-  static constexpr std::size_t block_size = 64;
-  struct Block
-  {
-    Vertex vertex[block_size];
-    std::atomic<unsigned char> state[block_size]; // UNSET, WRITING, READY
-  };
-
-  Block& block_of(std::size_t i) const
-  {
-    std::atomic<Block*>& slot = block_[i / block_size];
-    Block* b = slot.load(std::memory_order_acquire);
-    if(b) return *b;
-    Block* fresh = new Block(); // zero: every entry UNSET
-    if(slot.compare_exchange_strong(b, fresh, std::memory_order_acq_rel)) return *fresh;
-    delete fresh; // another thread was first; b is its block
-    return *b;
-  }
-
-  Vertex vertex(vertex_descriptor v) const
-  {
-    const std::size_t i = get(vim_, v);
-    Block& b = block_of(i);
-    std::atomic<unsigned char>& state = b.state[i % block_size];
-    if(state.load(std::memory_order_acquire) == READY) return b.vertex[i % block_size];
-    const Vertex x = compute(v);
-    unsigned char expected = UNSET;
-    if(state.compare_exchange_strong(expected, WRITING, std::memory_order_acq_rel))
-    {
-      b.vertex[i % block_size] = x;
-      state.store(READY, std::memory_order_release);
-    }
-    return x;
-  }
+  Vertex vertex(vertex_descriptor v) const { return vertex_.get(get(vim_, v), [&] { return compute(v); }); }
 
   Vertex compute(vertex_descriptor v) const
   {
@@ -179,8 +134,7 @@ private:
   VertexIndexMap vim_;
   FaceIndexMap fim_;
   std::vector<Stored_frame> face_curvature_;
-  std::size_t block_count_;
-  std::unique_ptr<std::atomic<Block*>[]> block_; // null until a vertex of the block is read
+  Lazy_vertex_values<Vertex> vertex_;
 };
 
 } // namespace internal
