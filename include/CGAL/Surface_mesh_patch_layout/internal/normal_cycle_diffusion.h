@@ -9,6 +9,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
 
 #include <array>
@@ -29,8 +30,8 @@ namespace internal {
 // vertex's neighbours are close to it in memory whatever order the mesh stores them in
 // (meshers store them in no useful order, and at 2M triangles every diffusion step would
 // otherwise miss the cache on almost every neighbour); the measures are kept in float (10
-// per vertex), the neighbour lists as 32-bit compressed rows, and nothing per edge or per
-// face is stored: the starting measures are computed vertex by vertex from the mesh.
+// per vertex), the neighbour lists as 32-bit compressed rows; the starting measures are
+// added up in two passes over the faces.
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
 class Normal_cycle_diffusion
 {
@@ -46,10 +47,8 @@ public:
   Normal_cycle_diffusion(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim)
     : tm_(tm), vpm_(vpm), vim_(vim)
   {
-    const std::size_t nv = num_vertices(tm);
-    if(nv >= std::size_t(std::numeric_limits<Index>::max()))
-      throw std::length_error("estimate_vertex_principal_curvatures: more than 2^32 - 1 vertices");
-    measure_.assign(nv, Measure{});
+    if(num_halfedges(tm) >= std::size_t(std::numeric_limits<Index>::max()))
+      throw std::length_error("estimate_vertex_principal_curvatures: more than 2^32 - 1 halfedges");
     number_in_breadth_first_order();
   }
 
@@ -100,57 +99,66 @@ public:
 
 private:
   // Breadth-first order from the first vertex of each connected component, the neighbour
-  // lists (targets of the outgoing halfedges) in that numbering, and the starting
-  // measures: one circulation around each vertex does all three.
+  // lists in that numbering, and the starting measures. The mesh is read in passes over
+  // its halfedges and faces in memory order: on a mesh stored in no spatial order, a walk
+  // over it (a circulation per vertex) misses the cache at almost every step, while here
+  // only small arrays are read at random.
   void number_in_breadth_first_order()
   {
     const std::size_t nv = num_vertices(tm_);
     const Index unset = std::numeric_limits<Index>::max();
+    // the neighbours by vertex index (the targets of the halfedges leaving each vertex),
+    // as compressed rows
+    std::vector<vertex_descriptor> vertex_of(nv);
+    for(vertex_descriptor v : vertices(tm_)) vertex_of[get(vim_, v)] = v;
+    std::vector<Index> row(nv + 1, 0);
+    for(halfedge_descriptor h : halfedges(tm_)) ++row[get(vim_, source(h, tm_)) + 1];
+    for(std::size_t i = 0; i < nv; ++i) row[i + 1] += row[i];
+    std::vector<Index> by_index(row.back());
+    {
+      std::vector<Index> fill(row.begin(), row.end() - 1);
+      for(halfedge_descriptor h : halfedges(tm_))
+        by_index[fill[get(vim_, source(h, tm_))]++] = Index(get(vim_, target(h, tm_)));
+    }
+    // breadth-first positions; vertex_ doubles as the queue
     position_.assign(nv, unset);
     vertex_.clear();
     vertex_.reserve(nv);
+    for(std::size_t seed = 0; seed < nv; ++seed)
+    {
+      if(position_[seed] != unset) continue;
+      position_[seed] = Index(vertex_.size());
+      vertex_.push_back(vertex_of[seed]);
+      for(std::size_t head = vertex_.size() - 1; head < vertex_.size(); ++head)
+      {
+        const std::size_t v = get(vim_, vertex_[head]);
+        for(Index k = row[v]; k < row[v + 1]; ++k)
+        {
+          Index& p = position_[by_index[k]];
+          if(p == unset) { p = Index(vertex_.size()); vertex_.push_back(vertex_of[by_index[k]]); }
+        }
+      }
+    }
+    // the rows in breadth-first order, renumbered
     first_.assign(1, 0);
     first_.reserve(nv + 1);
     neighbor_.clear();
-    neighbor_.reserve(num_halfedges(tm_)); // each halfedge is outgoing from one vertex
-    std::vector<Ring_vertex> ring;
-    for(vertex_descriptor seed : vertices(tm_))
+    neighbor_.reserve(by_index.size());
+    for(std::size_t i = 0; i < nv; ++i)
     {
-      if(position_[get(vim_, seed)] != unset) continue;
-      position_[get(vim_, seed)] = Index(vertex_.size());
-      vertex_.push_back(seed);
-      // vertex_ doubles as the queue: positions are handed out in the order of discovery,
-      // and rows are appended in the order of the positions
-      for(std::size_t head = vertex_.size() - 1; head < vertex_.size(); ++head)
-      {
-        const vertex_descriptor v = vertex_[head];
-        ring.clear();
-        if(halfedge(v, tm_) != Graph_traits::null_halfedge())
-          for(halfedge_descriptor h : halfedges_around_source(v, tm_))
-          {
-            const vertex_descriptor w = target(h, tm_);
-            Index& p = position_[get(vim_, w)];
-            if(p == unset) { p = Index(vertex_.size()); vertex_.push_back(w); }
-            neighbor_.push_back(p);
-            ring.push_back(Ring_vertex{p, point(w), face(h, tm_) != Graph_traits::null_face()});
-          }
-        first_.push_back(Index(neighbor_.size()));
-        add_starting_measure(Index(head), point(v), ring);
-      }
+      const std::size_t v = get(vim_, vertex_[i]);
+      for(Index k = row[v]; k < row[v + 1]; ++k) neighbor_.push_back(position_[by_index[k]]);
+      first_.push_back(Index(neighbor_.size()));
     }
+    std::vector<Index>().swap(by_index);
+    std::vector<Index>().swap(row);
+    std::vector<vertex_descriptor>().swap(vertex_of);
+    measure_.assign(nv, Measure{});
+    add_starting_measures();
   }
 
   Vec3 point(vertex_descriptor v) const { return Vec3::from(get(vpm_, v)); }
-
-  // a neighbour w_k of a vertex v, in the order of halfedges_around_source(v): the face
-  // of the halfedge v -> w_k is the triangle (v, w_k, w_{k-1}), and the face on the other
-  // side of it that of v -> w_{k+1}
-  struct Ring_vertex
-  {
-    Index position;
-    Vec3 point;
-    bool has_face; // the halfedge v -> w_k is not a border halfedge
-  };
+  Measure& measure_of(vertex_descriptor v) { return measure_[position_[get(vim_, v)]]; }
 
   // The dihedral angle between unit normals u1, u2 across unit direction u; on the flat
   // edges that most of a CAD part has, the arctangent's series instead of the call.
@@ -165,45 +173,49 @@ private:
     return std::atan2(sine, cosine);
   }
 
-  // The starting measures around vertex `i` at `p`: a third of the normal and area of
-  // each incident face for `i`, and the measure beta(e) |e| e e^T of each incident edge
-  // (beta: the signed dihedral angle, 0 on a border edge), half to each end: an edge is
-  // taken from its end of smaller position, so each is computed once.
-  void add_starting_measure(Index i, const Vec3& p, const std::vector<Ring_vertex>& ring)
+  // The starting measure of each vertex: a third of the normal and area of each of its
+  // faces, and half of the measure beta(e) |e| e e^T of each of its edges (beta: the
+  // signed dihedral angle, 0 on a border edge). The face normals are computed once and
+  // kept for the edges; each edge is taken from its face of smaller index.
+  void add_starting_measures()
   {
-    const std::size_t deg = ring.size();
-    if(deg == 0) return;
-    Sym3 tensor;
-    Vec3 normal;
-    double area = 0;
-    // area-weighted normals (|n| = 2 area) of the faces of the halfedges v -> w_k
-    thread_local std::vector<Vec3> face_normal;
-    face_normal.assign(deg, Vec3());
-    for(std::size_t k = 0; k < deg; ++k)
-      if(ring[k].has_face)
-      {
-        face_normal[k] = cross(ring[k].point - p, ring[(k + deg - 1) % deg].point - p);
-        normal += face_normal[k] / 3.;
-        area += norm(face_normal[k]) / 6.;
-      }
-    for(std::size_t k = 0; k < deg; ++k)
+    const auto fim = CGAL::get_initialized_face_index_map(tm_);
+    std::vector<Vec3> normal(num_faces(tm_)); // area-weighted (|n| = 2 area), by face index
+    for(face_descriptor f : faces(tm_))
     {
-      if(ring[k].position < i) continue; // taken from the other end
-      const Vec3& n1 = face_normal[k];
-      const Vec3& n2 = face_normal[(k + 1) % deg];
-      const Vec3 d = ring[k].point - p;
-      const double len = norm(d);
-      if(len == 0 || squared_norm(n1) == 0 || squared_norm(n2) == 0) continue;
-      Sym3 half;
-      const Vec3 u = d / len;
-      half.add_outer(u, 0.5 * signed_angle(normalized(n1), normalized(n2), u) * len);
-      tensor.add(half, 1.);
-      add(measure_[ring[k].position], half);
+      const halfedge_descriptor h = halfedge(f, tm_);
+      const Vec3 p = point(source(h, tm_));
+      const Vec3 n = cross(point(target(h, tm_)) - p, point(target(next(h, tm_), tm_)) - p);
+      normal[get(fim, f)] = n;
+      const double third_area = norm(n) / 6.;
+      for(vertex_descriptor v : vertices_around_face(h, tm_))
+      {
+        Measure& m = measure_of(v);
+        m[6] += float(n.x / 3.); m[7] += float(n.y / 3.); m[8] += float(n.z / 3.);
+        m[9] += float(third_area);
+      }
     }
-    Measure& m = measure_[i];
-    add(m, tensor);
-    m[6] += float(normal.x); m[7] += float(normal.y); m[8] += float(normal.z);
-    m[9] += float(area);
+    for(face_descriptor f : faces(tm_))
+    {
+      const std::size_t i = get(fim, f);
+      const Vec3& n1 = normal[i];
+      if(squared_norm(n1) == 0) continue;
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_))
+      {
+        const face_descriptor g = face(opposite(h, tm_), tm_);
+        if(g == Graph_traits::null_face() || std::size_t(get(fim, g)) < i) continue; // border, or taken from g
+        const Vec3& n2 = normal[get(fim, g)];
+        const vertex_descriptor a = source(h, tm_), b = target(h, tm_);
+        const Vec3 d = point(b) - point(a);
+        const double len = norm(d);
+        if(len == 0 || squared_norm(n2) == 0) continue;
+        Sym3 half;
+        const Vec3 u = d / len;
+        half.add_outer(u, 0.5 * signed_angle(normalized(n1), normalized(n2), u) * len);
+        add(measure_of(a), half);
+        add(measure_of(b), half);
+      }
+    }
   }
 
   static void add(Measure& m, const Sym3& t)
