@@ -53,7 +53,10 @@ the cut mesh covers exactly the input surface.
 
 Faces are then labelled by flooding from the inserted curves, whose two sides are known
 cells (an offset curve separates its face patch from its fillet, a node curve its fillet
-or face patch from its node patch).
+or face patch from its node patch); the faces of a mesh component that no curve crosses
+take the face patch of the region of their initial faces. Last, the smaller pieces of a
+cell that the cut left in several (slivers where curves meet at a sharp angle) join the
+neighbouring cell they share most edges with.
 
 \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`
 \tparam FacePatchMap, FaceTypeMap, FaceSourceMap models of `WritablePropertyMap` from faces
