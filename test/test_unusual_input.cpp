@@ -152,6 +152,19 @@ TEST(BadInput, NonManifoldVertex)
   EXPECT_NE(message.find("non-manifold"), std::string::npos) << message;
 }
 
+TEST(BadInput, BrokenConnectivityIsRefusedNotFollowed)
+{
+  // a vertex whose halfedge does not point to it: circulating around it would never
+  // come back (the fuzzer found such a mesh, left by a repair): refused, no hang
+  Mesh m = tetrahedron();
+  const Mesh::Vertex_index v = *m.vertices().begin();
+  Mesh::Halfedge_index other;
+  for(auto h : m.halfedges()) if(m.target(h) != v) { other = h; break; }
+  m.set_halfedge(v, other);
+  const std::string message = invalid_input_message(m);
+  EXPECT_NE(message.find("connectivity of the mesh is broken"), std::string::npos) << message;
+}
+
 TEST(BadInput, ExtremeScalesGiveTheSameLayout)
 {
   const cad::Part p = cad::load("small_box");

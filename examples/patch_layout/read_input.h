@@ -279,6 +279,10 @@ inline Input_mesh read_input(const std::string& path)
   if(in.mesh.number_of_faces() == 0)
     throw Input_error("'" + path + "' has no face left after removing the degenerate ones");
   in.mesh.collect_garbage();
+  // the repairs can leave a broken halfedge structure on some tiny degenerate inputs
+  // (found by the fuzzer); say so here rather than from the first step of the pipeline
+  if(!in.mesh.is_valid(false))
+    throw Input_error("'" + path + "' could not be repaired into a valid mesh (CGAL::Surface_mesh::is_valid() fails)");
   for(auto f : in.mesh.faces()) in.input_face.push_back(input_face[f]);
   in.mesh.remove_property_map(input_face);
   return in;

@@ -85,10 +85,29 @@ void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* wh
   if(isolated > 0)
     throw Invalid_input(w + ": the mesh has " + std::to_string(isolated) +
                         " isolated vertices (CGAL::Polygon_mesh_processing::remove_isolated_vertices)");
+  // the fan of halfedge(v): at most incoming[v] halfedges, all pointing to v; a walk
+  // that does not close within that many steps is a broken halfedge structure (which a
+  // circulator would follow forever)
   std::size_t non_manifold = 0;
+  bool broken = false;
   for(auto v : vertices(tm))
-    if(incoming_border[get(vim, v)] > 1 || std::size_t(halfedges_around_target(v, tm).size()) != incoming[get(vim, v)])
-      ++non_manifold;
+  {
+    const std::size_t i = get(vim, v), in = incoming[i];
+    const auto h0 = halfedge(v, tm);
+    std::size_t fan = 0;
+    auto h = h0;
+    do
+    {
+      if(target(h, tm) != v || ++fan > in) { broken = true; break; }
+      h = opposite(next(h, tm), tm);
+    }
+    while(h != h0);
+    if(broken) break;
+    if(incoming_border[i] > 1 || fan != in) ++non_manifold;
+  }
+  if(broken)
+    throw Invalid_input(w + ": the connectivity of the mesh is broken (its halfedges around a vertex do not close; "
+                            "CGAL::Surface_mesh::is_valid() fails)");
   if(non_manifold > 0)
     throw Invalid_input(w + ": the mesh has " + std::to_string(non_manifold) +
                         " non-manifold vertices (CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices)");
