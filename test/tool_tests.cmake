@@ -183,9 +183,12 @@ expect_one_error_line()
 # the corrupt header the fuzzer found (face sizes CGAL's scanner cast from -1 or 1e60)
 expect_exit(1 "${TOOL}" "${DATA}/../fuzz/corpus/corrupt_header.off" -o "${WORK}/corrupt.ply")
 expect_one_error_line()
-# found by the fuzzer: the tool's repairs leave a broken mesh (the checks followed its
-# halfedges forever)
-expect_exit(1 "${TOOL}" "${DATA}/../fuzz/corpus/broken_after_repairs.off" -o "${WORK}/broken.ply")
+# found by the fuzzer: CGAL's triangulate_faces left a broken mesh of this polygon (the
+# checks then followed its halfedges forever); triangulated in the soup, it is a small
+# valid surface
+expect_exit(0 "${TOOL}" "${DATA}/../fuzz/corpus/broken_after_repairs.off" -o "${WORK}/broken.ply" --quiet)
+# found by the fuzzer: a degenerate polygon on which triangulate_faces crashed
+expect_exit(1 "${TOOL}" "${DATA}/../fuzz/corpus/polygon_crashing_cdt.off" -o "${WORK}/cdt.ply")
 expect_one_error_line()
 file(WRITE "${WORK}/huge_count.off" "OFF\n999999999999 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
 expect_exit(1 "${TOOL}" "${WORK}/huge_count.off")

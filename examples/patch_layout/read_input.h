@@ -17,9 +17,11 @@
 #include <CGAL/Polygon_mesh_processing/repair.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -215,6 +217,46 @@ inline Input_mesh read_input(const std::string& path)
   }
   if(polygons.empty())
     throw Input_error("'" + path + "' has no face with three distinct corners");
+  // polygons with more than three corners: triangulated in the soup, each by the
+  // minimal-area triangulation of its outline (PMP::triangulate_hole_polyline; the CDT of
+  // PMP::triangulate_faces crashed on a degenerate polygon the fuzzer made), a fan if
+  // that finds none; every triangle keeps the origin of its polygon
+  {
+    std::vector<std::vector<std::size_t>> triangles;
+    std::vector<std::size_t> triangle_origin;
+    for(std::size_t i = 0; i < polygons.size(); ++i)
+    {
+      const std::vector<std::size_t>& p = polygons[i];
+      if(p.size() > 3)
+      {
+        ++r.triangulated_polygons;
+        std::vector<K::Point_3> outline;
+        for(std::size_t v : p) outline.push_back(points[v]);
+        std::vector<CGAL::Triple<int, int, int>> patch;
+        PMP::triangulate_hole_polyline(outline, std::back_inserter(patch));
+        if(patch.size() + 2 != p.size())
+        {
+          patch.clear();
+          for(std::size_t k = 1; k + 1 < p.size(); ++k) patch.emplace_back(0, int(k), int(k + 1));
+        }
+        for(const auto& t : patch)
+        {
+          // corners in the order of the outline: the orientation of the polygon
+          std::array<int, 3> c = {t.first, t.second, t.third};
+          std::sort(c.begin(), c.end());
+          triangles.push_back({p[std::size_t(c[0])], p[std::size_t(c[1])], p[std::size_t(c[2])]});
+          triangle_origin.push_back(origin[i]);
+        }
+      }
+      else
+      {
+        triangles.push_back(p);
+        triangle_origin.push_back(origin[i]);
+      }
+    }
+    polygons.swap(triangles);
+    origin.swap(triangle_origin);
+  }
   // an edge shared by more than two faces has no consistent surface around it
   {
     std::map<std::pair<std::size_t, std::size_t>, int> uses;
@@ -248,21 +290,6 @@ inline Input_mesh read_input(const std::string& path)
   {
     std::size_t i = 0;
     for(auto f : in.mesh.faces()) input_face[f] = origin[i++]; // faces are created in polygon order
-  }
-  // polygons with more than three corners
-  for(auto f : in.mesh.faces()) if(in.mesh.degree(f) > 3) ++r.triangulated_polygons;
-  if(r.triangulated_polygons > 0)
-  {
-    struct Visitor : PMP::Triangulate_faces::Default_visitor<Mesh>
-    {
-      Mesh::Property_map<Mesh::Face_index, std::size_t>* map = nullptr;
-      std::size_t current = 0;
-      void before_subface_creations(Mesh::Face_index f) { current = (*map)[f]; }
-      void after_subface_created(Mesh::Face_index f) { (*map)[f] = current; }
-    } visitor;
-    visitor.map = &input_face;
-    if(!PMP::triangulate_faces(in.mesh, CGAL::parameters::visitor(visitor)))
-      throw Input_error("'" + path + "': a polygon could not be triangulated");
   }
   // zero-area faces (collinear corners): removed by collapsing their short or flipping their long edge
   std::size_t degenerate = 0;
