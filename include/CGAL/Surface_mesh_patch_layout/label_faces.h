@@ -281,13 +281,6 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
   auto in_face = [&](const Face_location& l, face_descriptor f) { return geometry.contains(f, l); };
 
   const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, np);
-  std::map<std::size_t, std::size_t> face_patch_of_region;
-  for(std::size_t i = 0; i < layout.cells.size(); ++i)
-    if(layout.cells[i].type == Cell_type::FACE_PATCH) face_patch_of_region[layout.cells[i].source] = i;
-  auto find = [&](const std::map<std::size_t, std::size_t>& m, std::size_t k) {
-    auto it = m.find(k);
-    return it == m.end() ? none : it->second;
-  };
 
   // the pieces of every curve, grouped by face: those of face i are
   // pieces[first_piece[i]] to pieces[first_piece[i + 1]] (an offset per face, not a list)
@@ -338,7 +331,7 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
   };
 
   // 32-bit labels (the input checks bound the number of faces): half the memory
-  const std::uint32_t unlabelled = std::numeric_limits<std::uint32_t>::max(), visiting = unlabelled - 1;
+  const std::uint32_t unlabelled = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> label(num_faces(tm), unlabelled);
   std::deque<face_descriptor> queue;
   for(face_descriptor f : faces(tm))
