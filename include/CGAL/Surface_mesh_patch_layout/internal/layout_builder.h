@@ -365,16 +365,50 @@ private:
       const double d = shoot(start.first, start.second, r, 6 * rad);
       if(std::isfinite(d)) hits.push_back(point(shoot_to(start.first, start.second, d)));
     }
-    if(hits.size() < 3) return false;
-    Vec3 c;
-    for(const Vec3& q : hits) c += q / double(hits.size());
-    Sym3 cov;
-    for(const Vec3& q : hits) cov.add_outer(q - c, 1.);
-    Vec3 d = normalized(hits.back() - hits.front());
-    for(int it = 0; it < 20; ++it) d = normalized(cov.apply(d)); // power iteration: main axis
-    origin = c;
-    direction = d;
-    return squared_norm(d) > 0;
+    return fit_line(hits, origin, direction);
+  }
+
+  // The line through the points, robust to a few far off: a ray near the other end of
+  // the edge can run along the next blend and enter the flat part far from the tangency
+  // line, and one such point tilts a least-squares line by degrees. The line is fitted
+  // again to the points within an edge length (or three times the median distance, on a
+  // noisy mesh) of the last one. False if fewer than three points remain.
+  bool fit_line(const std::vector<Vec3>& points, Vec3& origin, Vec3& direction) const
+  {
+    std::vector<char> inlier(points.size(), 1);
+    std::vector<double> residual(points.size());
+    for(int round = 0; round < 3; ++round)
+    {
+      std::size_t count = 0;
+      Vec3 c;
+      for(std::size_t i = 0; i < points.size(); ++i) if(inlier[i]) { c += points[i]; ++count; }
+      if(count < 3) return false;
+      c = c / double(count);
+      Sym3 cov;
+      for(std::size_t i = 0; i < points.size(); ++i) if(inlier[i]) cov.add_outer(points[i] - c, 1.);
+      Vec3 d = normalized(points.back() - points.front());
+      for(int it = 0; it < 20; ++it) d = normalized(cov.apply(d)); // power iteration: main axis
+      if(!(squared_norm(d) > 0)) return false;
+      origin = c;
+      direction = d;
+      for(std::size_t i = 0; i < points.size(); ++i)
+      {
+        const Vec3 u = points[i] - c;
+        residual[i] = std::sqrt(std::max(0., squared_norm(u) - dot(u, d) * dot(u, d)));
+      }
+      std::vector<double> sorted = residual;
+      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+      const double keep = std::max(mean_edge_, 3 * sorted[sorted.size() / 2]);
+      bool changed = false;
+      for(std::size_t i = 0; i < points.size(); ++i)
+      {
+        const char in = residual[i] <= keep;
+        changed = changed || in != inlier[i];
+        inlier[i] = in;
+      }
+      if(!changed) break;
+    }
+    return std::count(inlier.begin(), inlier.end(), char(1)) >= 3;
   }
 
   // Where two tangency lines of a face meet at a convex corner, the blurred curvature
