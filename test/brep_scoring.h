@@ -38,6 +38,7 @@ struct Partition_score
   double type_share = std::numeric_limits<double>::quiet_NaN(); // NaN without types
   std::size_t surfaces = 0;      // B-rep surfaces with a defined answer
   std::size_t matched = 0;       // matched one to one by a patch with IoU > 0.8
+  std::size_t planes = 0, matched_planes = 0; // the same for the planes (class 0) alone
   double mean_distance = 0, p95_distance = 0; // of patch boundaries to B-rep boundaries, in mean edge lengths
 };
 
@@ -89,14 +90,25 @@ inline Partition_score score_partition(const Mesh& input, const Mesh& m, const s
   }
   if(type && total > 0) s.type_share = right / total;
   s.surfaces = surface_area.size();
+  std::map<int, int> class_of;
+  for(face_descriptor f : input.faces()) class_of[surface[f]] = cls[f];
   std::set<std::size_t> used;
   for(const auto& sa : surface_area)
+  {
+    const bool plane = class_of[sa.first] == 0;
+    if(plane) ++s.planes;
     for(const auto& pa : patch_area)
     {
       auto it = both.find({sa.first, pa.first});
       if(it == both.end()) continue;
-      if(it->second / (sa.second + pa.second - it->second) > 0.8 && used.insert(pa.first).second) { ++s.matched; break; }
+      if(it->second / (sa.second + pa.second - it->second) > 0.8 && used.insert(pa.first).second)
+      {
+        ++s.matched;
+        if(plane) ++s.matched_planes;
+        break;
+      }
     }
+  }
 
   // boundary distances: from the midpoints of patch boundary edges to the B-rep boundaries
   const auto brep = label_boundaries(input, [&](face_descriptor f) { return surface[f]; });

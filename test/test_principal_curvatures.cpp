@@ -210,7 +210,8 @@ TEST(PrincipalCurvatures, DefaultRadiusGrowsOnNoisyPartsOnly)
   };
   std::vector<Curvatures> curv(p.mesh.number_of_vertices());
   const auto vmap = [](std::vector<Curvatures>& c, const Mesh& m) { return boost::make_iterator_property_map(c.begin(), get(boost::vertex_index, m)); };
-  EXPECT_EQ(PL::estimate_vertex_principal_curvatures(p.mesh, vmap(curv, p.mesh)), default_radius) << "clean: the default";
+  // clean: the finest kernel, one diffusion step (the mean edge length)
+  EXPECT_EQ(PL::estimate_vertex_principal_curvatures(p.mesh, vmap(curv, p.mesh)), default_radius / 2) << "clean: one edge length";
 
   Mesh noisy = p.mesh;
   std::mt19937 rng(3);

@@ -187,6 +187,23 @@ TEST(SplitAlongPatchLayout, NoisyBoxTypeShareAndMatches)
   EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
 }
 
+// A slot whose walls are plane strips four edges wide between two fillets: a curvature
+// kernel wider than an edge blurs their middle, and they get no flat faces, no region and
+// no face patch (86.6 % of the area typed right, 19 of 50 surfaces matched with the
+// kernel of twice the edge length). Every plane must be a face patch; the short fillets
+// at the ends of the walls (as long as the walls are wide) and their node blends are not
+// held to the one-to-one bar.
+TEST(SplitAlongPatchLayout, NarrowPlaneStripsAreFacePatches)
+{
+  const cad::Part p = cad::load("narrow_walls");
+  const Cut_result r = cut(p.mesh);
+  const auto s = score(p, r.mesh, r.source, r.patch, r.type);
+  EXPECT_GE(s.type_share, 0.97);
+  EXPECT_EQ(s.planes, 10u);
+  EXPECT_EQ(s.matched_planes, s.planes);
+  EXPECT_TRUE(cells_connected(r.mesh, r.patch));
+}
+
 TEST(LabelFaces, EveryInputFaceInOneCellWithoutChangingTheMesh)
 {
   const cad::Part p = cad::load("small_box");

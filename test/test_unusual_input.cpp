@@ -213,17 +213,21 @@ TEST(UnusualInput, FaceWithAHole)
 TEST(UnusualInput, NodesWhoseOffsetNodesCoincide)
 {
   // A hip roof: its ridge is shorter than the fillets (the offsets of the two nodes at its
-  // ends would pass each other), and at each eave corner four faces meet at one vertex,
-  // two nodes joined by a tiny edge, whose offset nodes in the faces they share coincide.
+  // ends would pass each other), so the two nodes share their offset nodes in the two long
+  // roof faces; at each eave corner four faces meet at one vertex of the B-rep, one node
+  // of four regions.
   const cad::Part p = cad::load("small_hip_roof");
   const Result r = run(p.mesh);
   EXPECT_EQ(r.graph.regions.size(), 9u);
+  std::size_t four_region_nodes = 0;
+  for(const auto& n : r.graph.nodes) if(n.regions.size() == 4) ++four_region_nodes;
+  EXPECT_EQ(four_region_nodes, 4u) << "the eave corners";
   std::map<std::size_t, std::set<std::size_t>> nodes_around;
   for(const auto& c : r.layout.curves)
     if(c.type == PL::Layout_curve_type::NODE) { nodes_around[c.start].insert(c.node); nodes_around[c.end].insert(c.node); }
   std::size_t shared = 0;
   for(const auto& o : nodes_around) if(o.second.size() > 1) ++shared;
-  EXPECT_GE(shared, 4u) << "offset nodes shared by the node curves of two nodes";
+  EXPECT_GE(shared, 2u) << "offset nodes shared by the node curves of the ridge's two nodes";
   invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "hip roof");
   // against the B-rep: the type of nearly all of the surface, and one face patch per plane
   std::vector<std::size_t> patch(p.mesh.number_of_faces()), source(p.mesh.number_of_faces());

@@ -58,8 +58,8 @@ inline const char* usage_text()
     "                          unstable (default: half the typical blend curvature)\n"
     "  --smoothing-steps N     largest number of smoothing steps per feature curve (default 200)\n"
     "  --raw-feature-curves    also report the edge-based feature curves, as type feature_raw\n"
-    "  --curvature-radius R    radius of the curvature neighbourhood (default: 2 x mean edge length,\n"
-    "                          enlarged up to twice that on noisy meshes)\n"
+    "  --curvature-radius R    radius of the curvature neighbourhood (default: the mean edge length\n"
+    "                          on a clean mesh; on a noisy one 2 x that, enlarged up to 4 x)\n"
     "  --help                  this text\n"
     "\n"
     "Exit status: 0 on success, 1 for input that cannot be processed, 2 for bad arguments.\n";

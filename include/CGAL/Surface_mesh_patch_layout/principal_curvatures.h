@@ -130,46 +130,59 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
   Normal_cycle_diffusion<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>> diffusion(tm, vpm, vim);
   auto steps_for = [&](double r) { return std::max<std::size_t>(1, std::size_t(std::lround((r / h) * (r / h)))); };
 
-  double used = radius;
-  if(adapt_to_noise)
+  if(!adapt_to_noise)
   {
-    // Noise raises the curvature of the flat faces towards that of the blends; the
-    // diffusion goes on (the same steps as a larger radius) until the two classes of face
-    // curvature are clearly apart again, or the radius reaches twice the default.
-    const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-    const std::vector<float> face_area = face_areas(tm, vpm, fim);
-    for(double factor = 1.25; ; factor *= 1.25)
-    {
-      diffusion.template diffuse_until<Concurrency_tag>(steps_for(used));
-      if(used >= 2 * radius) break;
-      // (allocated between the diffusion steps, which need twice the measures)
-      std::vector<float> face_k(num_faces(tm));
-      {
-        std::vector<std::array<float, 2>> vertex_k(diffusion.size());
-        parallel_for<Concurrency_tag>(diffusion.size(), [&](std::size_t i) {
-          const Principal_frame frame = diffusion.frame(i);
-          vertex_k[i] = {float(frame.k_max), float(frame.k_min)};
-        });
-        for(auto f : faces(tm))
-        {
-          const auto hf = halfedge(f, tm);
-          double k1 = 0, k2 = 0;
-          for(const auto v : {source(hf, tm), target(hf, tm), target(next(hf, tm), tm)})
-          {
-            k1 += vertex_k[diffusion.position(v)][0] / 3.;
-            k2 += vertex_k[diffusion.position(v)][1] / 3.;
-          }
-          face_k[get(fim, f)] = float(std::max(std::abs(k1), std::abs(k2)));
-        }
-      }
-      // one class only (a sphere, a torus: nothing to tell apart), or two clearly apart
-      const double separation = split_curvature_classes(face_k, face_area, h).separation();
-      if(separation < single_class_separation || separation >= noise_free_separation) break;
-      used = std::min(radius * factor, 2 * radius);
-    }
-  }
-  else
     diffusion.template diffuse_until<Concurrency_tag>(steps_for(radius));
+    emit(diffusion);
+    return radius;
+  }
+
+  // How far apart the flat and the curved faces' |k_max| are after the steps done so far.
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const std::vector<float> face_area = face_areas(tm, vpm, fim);
+  auto class_separation = [&]() {
+    std::vector<float> face_k(num_faces(tm));
+    std::vector<std::array<float, 2>> vertex_k(diffusion.size());
+    parallel_for<Concurrency_tag>(diffusion.size(), [&](std::size_t i) {
+      const Principal_frame frame = diffusion.frame(i);
+      vertex_k[i] = {float(frame.k_max), float(frame.k_min)};
+    });
+    for(auto f : faces(tm))
+    {
+      const auto hf = halfedge(f, tm);
+      double k1 = 0, k2 = 0;
+      for(const auto v : {source(hf, tm), target(hf, tm), target(next(hf, tm), tm)})
+      {
+        k1 += vertex_k[diffusion.position(v)][0] / 3.;
+        k2 += vertex_k[diffusion.position(v)][1] / 3.;
+      }
+      face_k[get(fim, f)] = float(std::max(std::abs(k1), std::abs(k2)));
+    }
+    return split_curvature_classes(face_k, face_area, h).separation();
+  };
+  // A clean mesh takes the finest kernel, one step (about an edge length): a plane strip
+  // between two fillets only a few edges wide keeps flat faces in its middle, which the
+  // kernel of the default radius blurs away.
+  diffusion.template diffuse_until<Concurrency_tag>(1);
+  if(class_separation() >= clean_mesh_separation)
+  {
+    emit(diffusion);
+    return h;
+  }
+  // Noise raises the curvature of the flat faces towards that of the blends; the
+  // diffusion goes on from the default radius (the same steps as a larger radius) until
+  // the two classes of face curvature are clearly apart again, or the radius reaches
+  // twice the default.
+  double used = radius;
+  for(double factor = 1.25; ; factor *= 1.25)
+  {
+    diffusion.template diffuse_until<Concurrency_tag>(steps_for(used));
+    if(used >= 2 * radius) break;
+    // one class only (a sphere, a torus: nothing to tell apart), or two clearly apart
+    const double separation = class_separation();
+    if(separation < single_class_separation || separation >= noise_free_separation) break;
+    used = std::min(radius * factor, 2 * radius);
+  }
   emit(diffusion);
   return used;
 }
@@ -179,11 +192,11 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
 /*!
 \ingroup PkgSurfaceMeshPatchLayoutRef
 
-Returns the default radius of the neighbourhood over which
-`estimate_vertex_principal_curvatures()` integrates the curvature tensor: twice the mean
-edge length of `tm`. It adapts to the sampling of the mesh and to its scale; noisy meshes
-want a larger radius, which `estimate_vertex_principal_curvatures()` takes by itself when
-it is given no radius.
+Returns the radius of the neighbourhood over which
+`estimate_vertex_principal_curvatures()` integrates the curvature tensor on a noisy mesh
+when it is given no radius, before it enlarges it to the noise: twice the mean edge
+length of `tm`. It adapts to the sampling of the mesh and to its scale. On a clean mesh
+that function takes half of it, the mean edge length.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
@@ -252,14 +265,17 @@ it costs `O(n)` passes over the edges, far less than gathering a ball per vertex
   \cgalParamNEnd
   \cgalParamNBegin{ball_radius}
     \cgalParamDescription{radius of the neighbourhood over which the tensor is integrated.
-      Larger neighbourhoods average out noise but blur narrow features; about twice the
-      edge length suits clean meshes, three to five times for noisy scans.}
+      Larger neighbourhoods average out noise but blur narrow features; one edge length
+      suits clean meshes, three to five times that noisy scans.}
     \cgalParamType{`double`, positive}
-    \cgalParamDefault{`default_curvature_ball_radius(tm, np)`, twice the mean edge length,
-      enlarged on noisy meshes: by steps of 25 % up to twice that, while the faces' `|k_max|`
-      splits into a flat and a curved class only 2 to 6 times apart (on a clean CAD mesh
-      they are orders of magnitude apart; on a sphere or a torus there is one class). A
-      given radius is used as it is.}
+    \cgalParamDefault{the mean edge length on a clean mesh, where the faces' `|k_max|`
+      at that radius splits into a flat and a curved class more than 50 times apart (on
+      the tessellation of a CAD model they are hundreds of times apart): the finest
+      kernel keeps a plane strip a few edges wide between two fillets flat in its middle.
+      Otherwise `default_curvature_ball_radius(tm, np)`, twice the mean edge length,
+      enlarged by steps of 25 % up to twice that while the two classes are only 2 to 6
+      times apart (noise; on a sphere or a torus there is one class). A given radius is
+      used as it is.}
   \cgalParamNEnd
   \cgalParamNBegin{concurrency_tag}
     \cgalParamDescription{runs the loops over vertices and edges in parallel with TBB; the
