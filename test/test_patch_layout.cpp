@@ -283,6 +283,22 @@ TEST(PatchLayout, BadParametersThrow)
   EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, too_few), PL::Invalid_input);
 }
 
+// The same curves, point by point (face and barycentric coordinates), and as many cells.
+void expect_same_layout(const Layout& a, const Layout& b)
+{
+  ASSERT_EQ(a.curves.size(), b.curves.size());
+  ASSERT_EQ(a.cells.size(), b.cells.size());
+  for(std::size_t i = 0; i < a.curves.size(); ++i)
+  {
+    ASSERT_EQ(a.curves[i].locations.size(), b.curves[i].locations.size()) << "curve " << i;
+    for(std::size_t k = 0; k < a.curves[i].locations.size(); ++k)
+    {
+      EXPECT_EQ(a.curves[i].locations[k].first, b.curves[i].locations[k].first) << "curve " << i;
+      EXPECT_EQ(a.curves[i].locations[k].second, b.curves[i].locations[k].second) << "curve " << i;
+    }
+  }
+}
+
 TEST(PatchLayout, FaceRegionMapGivesTheLayoutOfTheGraph)
 {
   // the regions the feature graph was computed with, given instead of recovered from the
@@ -294,14 +310,7 @@ TEST(PatchLayout, FaceRegionMapGivesTheLayoutOfTheGraph)
   const auto curves = PL::smooth_feature_curves(p.mesh, g);
   const Layout recovered = PL::compute_patch_layout(p.mesh, g, curves);
   const Layout given = PL::compute_patch_layout(p.mesh, g, curves, CGAL::parameters::face_region_map(region_map));
-  ASSERT_EQ(given.curves.size(), recovered.curves.size());
-  ASSERT_EQ(given.cells.size(), recovered.cells.size());
-  for(std::size_t i = 0; i < given.curves.size(); ++i)
-  {
-    ASSERT_EQ(given.curves[i].locations.size(), recovered.curves[i].locations.size()) << "curve " << i;
-    for(std::size_t k = 0; k < given.curves[i].locations.size(); ++k)
-      EXPECT_EQ(given.curves[i].locations[k].first, recovered.curves[i].locations[k].first);
-  }
+  expect_same_layout(given, recovered);
   // two faces of two regions swapped: the sizes of the regions stay right
   std::vector<std::size_t> other = region;
   std::swap(other[std::size_t(g.regions[0].initial_faces.front())], other[std::size_t(g.regions[1].initial_faces.front())]);
@@ -337,15 +346,5 @@ TEST(PatchLayout, ParallelRayShootingEqualsSequential)
   const auto curves = PL::smooth_feature_curves(p.mesh, graph);
   const auto seq = PL::compute_patch_layout(p.mesh, graph, curves);
   const auto par = PL::compute_patch_layout(p.mesh, graph, curves, CGAL::parameters::concurrency_tag(CGAL::Parallel_tag()));
-  ASSERT_EQ(par.curves.size(), seq.curves.size());
-  ASSERT_EQ(par.cells.size(), seq.cells.size());
-  for(std::size_t i = 0; i < par.curves.size(); ++i)
-  {
-    ASSERT_EQ(par.curves[i].locations.size(), seq.curves[i].locations.size()) << "curve " << i;
-    for(std::size_t k = 0; k < par.curves[i].locations.size(); ++k)
-    {
-      EXPECT_EQ(par.curves[i].locations[k].first, seq.curves[i].locations[k].first);
-      EXPECT_EQ(par.curves[i].locations[k].second, seq.curves[i].locations[k].second);
-    }
-  }
+  expect_same_layout(par, seq);
 }

@@ -91,15 +91,12 @@ public:
   {
     abs_k_max_.resize(face_curvature.size());
     for(std::size_t i = 0; i < face_curvature.size(); ++i) abs_k_max_[i] = std::abs(face_curvature[i].k_max);
+    initial_.assign(num_faces(tm_), 0);
+    for(const auto& r : graph_.regions)
+      for(face_descriptor f : r.initial_faces) initial_[get(fim_, f)] = 1;
     // the regions of the faces: the caller's (by face index), or recovered from the graph
     if(region.empty()) label_regions();
-    else
-    {
-      region_.swap(region);
-      initial_.assign(num_faces(tm_), 0);
-      for(const auto& r : graph_.regions)
-        for(face_descriptor f : r.initial_faces) initial_[get(fim_, f)] = 1;
-    }
+    else region_.swap(region);
     mean_edge_ = 0;
     for(auto e : edges(tm)) mean_edge_ += distance(point(source(halfedge(e, tm), tm)), point(target(halfedge(e, tm), tm)));
     mean_edge_ /= double(std::max<std::size_t>(1, num_edges(tm)));
@@ -168,7 +165,6 @@ private:
   void label_regions()
   {
     region_.assign(num_faces(tm_), none);
-    initial_.assign(num_faces(tm_), 0);
     std::vector<char> boundary(num_halfedges(tm_), 0);
     const auto him = CGAL::get_initialized_halfedge_index_map(tm_);
     std::vector<face_descriptor> stack;
@@ -185,11 +181,7 @@ private:
         seed(face(opposite(h, tm_), tm_), e.right_region);
       }
     for(std::size_t r = 0; r < graph_.regions.size(); ++r)
-      for(face_descriptor f : graph_.regions[r].initial_faces)
-      {
-        initial_[get(fim_, f)] = 1;
-        seed(f, r);
-      }
+      for(face_descriptor f : graph_.regions[r].initial_faces) seed(f, r);
     while(!stack.empty())
     {
       const face_descriptor f = stack.back();
