@@ -150,12 +150,15 @@ TEST(SplitAlongPatchLayout, NewVerticesLieOnTheCurves)
 
 // Parts whose every B-rep surface must be matched: boxes with sphere corners, L-bracket
 // and slot with torus blends at reflex corners, an open tray (cut-open blends excluded),
-// a pocket (blends where a concave fillet meets convex ones). small_tapered (variable
-// radius), small_gable (a ridge fillet 1.3 edges wide) and small_hip_roof are scored by
-// benchmark/score_parts but not held to this bar (some of their node blends are matched
-// below IoU 0.8).
+// a pocket (blends where a concave fillet meets convex ones), and a slot whose walls are
+// plane strips four edges wide between two fillets, with fillets at their ends as short
+// as the strips are wide (a curvature kernel wider than an edge left the strips without
+// flat faces: no region, no face patch, 19 of 50 surfaces matched with the kernel of
+// twice the edge length). small_tapered (variable radius), small_gable (a
+// ridge fillet 1.3 edges wide) and small_hip_roof are scored by benchmark/score_parts but
+// not held to this bar (some of their node blends are matched below IoU 0.8).
 #ifndef SMPL_CELL_PARTS
-#define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray", "small_pocket"
+#define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray", "small_pocket", "narrow_walls"
 #endif
 
 class CellsOnPart : public ::testing::TestWithParam<std::string> {};
@@ -185,23 +188,6 @@ TEST(SplitAlongPatchLayout, NoisyBoxTypeShareAndMatches)
   EXPECT_EQ(s.matched, s.surfaces);
   EXPECT_TRUE(cells_connected(r.mesh, r.patch));
   EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
-}
-
-// A slot whose walls are plane strips four edges wide between two fillets: a curvature
-// kernel wider than an edge blurs their middle, and they get no flat faces, no region and
-// no face patch (86.6 % of the area typed right, 19 of 50 surfaces matched with the
-// kernel of twice the edge length). Every plane must be a face patch; the short fillets
-// at the ends of the walls (as long as the walls are wide) and their node blends are not
-// held to the one-to-one bar.
-TEST(SplitAlongPatchLayout, NarrowPlaneStripsAreFacePatches)
-{
-  const cad::Part p = cad::load("narrow_walls");
-  const Cut_result r = cut(p.mesh);
-  const auto s = score(p, r.mesh, r.source, r.patch, r.type);
-  EXPECT_GE(s.type_share, 0.97);
-  EXPECT_EQ(s.planes, 10u);
-  EXPECT_EQ(s.matched_planes, s.planes);
-  EXPECT_TRUE(cells_connected(r.mesh, r.patch));
 }
 
 TEST(LabelFaces, EveryInputFaceInOneCellWithoutChangingTheMesh)

@@ -120,7 +120,10 @@ feature curves:
    flat in any case. At a convex corner of the region's flat part, which the blurred
    curvature rounds off, the offset node moves to the corner itself: where the tangency
    lines of the two fillets meet, each a line fitted to the points where rays from its
-   feature curve enter the flat part between 1.5 and 10 fillet radii from the node. At a
+   feature curve enter the flat part between 1.5 and 10 fillet radii from the node (the
+   parallel to the feature curve through the median of those points where the fitted
+   line crosses the curve by more than 15 degrees: an edge as short as its radius, whose
+   points all lie near the blends at its ends). At a
    reflex corner, where the flat part ends in an arc around the node blend, a circle arc
    tangent to the two lines is fitted to those points near the node; its ends become two
    offset nodes and the arc a node curve.

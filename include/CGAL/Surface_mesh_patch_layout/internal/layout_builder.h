@@ -357,8 +357,22 @@ private:
       const double d = shoot(start.first, start.second, r, 6 * rad);
       if(std::isfinite(d)) hits.push_back(point(shoot_to(start.first, start.second, d)));
     }
-    return fit_line(hits, origin, direction);
+    if(!fit_line(hits, origin, direction)) return false;
+    // A fillet's tangency line runs along its spine (to a few degrees on a tapered one).
+    // On an edge about as short as its radius the window lies in the node blends at both
+    // ends, the hits bend with them and the fitted line can cross the spine by 40 degrees:
+    // then the line is the parallel to the spine through the hit at the median distance.
+    const Vec3 a = pl.at(at_start ? from : L - from).first;
+    const Vec3 spine = normalized(pl.at(at_start ? to : L - to).first - a);
+    if(std::abs(dot(spine, direction)) > std::cos(max_tangency_line_tilt * M_PI / 180)) return true;
+    std::vector<std::pair<double, std::size_t>> off(hits.size());
+    for(std::size_t k = 0; k < hits.size(); ++k) off[k] = std::make_pair(distance_to_line(hits[k], a, spine), k);
+    std::nth_element(off.begin(), off.begin() + off.size() / 2, off.end());
+    origin = hits[off[off.size() / 2].second];
+    direction = spine;
+    return true;
   }
+  static constexpr double max_tangency_line_tilt = 15; // degrees
 
   // The line through the points, robust to a few far off: a ray near the other end of
   // the edge can run along the next blend and enter the flat part far from the tangency
