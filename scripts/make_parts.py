@@ -111,8 +111,8 @@ def disc_part(radius):
 
 def hip_roof_part(width, depth, eave, pitch_deg, radius):
     """A block under a hip roof whose ridge (width - depth long) is shorter than the
-    fillets: the two nodes at its ends are so close that their offset nodes meet, and at
-    each eave corner four faces meet at one vertex."""
+    fillets: the blends at its two ends nearly touch, and at each eave corner four faces
+    meet at one vertex."""
     def build():
         occ = gmsh.model.occ
         body = occ.addBox(0, 0, 0, width, depth, eave + max(width, depth))
@@ -150,6 +150,9 @@ PARTS = {
     "thin_plate": (box_part(4, 3, 0.7, 0.2), 0.045, {}),
     "small_disc": (disc_part(0.15), 0.05, {}),
     "small_hip_roof": (hip_roof_part(3.2, 3.0, 1.0, 35, 0.3), 0.075, {}),
+    # the same roof with a ridge 0.04 long, about half an edge: its two nodes are one
+    # point at the resolution of the mesh
+    "short_ridge_roof": (hip_roof_part(3.04, 3.0, 1.0, 35, 0.3), 0.075, {}),
     # the slot's walls: plane strips 0.2 wide (four edges) between two fillets
     "narrow_walls": (slot_part(0.25), 0.05, {}),
 }

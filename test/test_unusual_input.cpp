@@ -210,44 +210,49 @@ TEST(UnusualInput, FaceWithAHole)
   invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "pocket");
 }
 
-TEST(UnusualInput, NodesWhoseOffsetNodesCoincide)
+// ---- hip roofs: the blends at the two ends of a short ridge ---------------------------
+
+namespace {
+
+// The faces of the part labelled by their cell (label_faces), and the cell types.
+struct Labels
 {
-  // A hip roof: its ridge is shorter than the fillets (the offsets of the two nodes at its
-  // ends would pass each other), so the two nodes share their offset nodes in the two long
-  // roof faces; at each eave corner four faces meet at one vertex of the B-rep, one node
-  // of four regions.
-  const cad::Part p = cad::load("small_hip_roof");
-  const Result r = run(p.mesh);
-  EXPECT_EQ(r.graph.regions.size(), 9u);
-  std::size_t four_region_nodes = 0;
-  for(const auto& n : r.graph.nodes) if(n.regions.size() == 4) ++four_region_nodes;
-  EXPECT_EQ(four_region_nodes, 4u) << "the eave corners";
-  std::map<std::size_t, std::set<std::size_t>> nodes_around;
-  for(const auto& c : r.layout.curves)
-    if(c.type == PL::Layout_curve_type::NODE) { nodes_around[c.start].insert(c.node); nodes_around[c.end].insert(c.node); }
-  std::size_t shared = 0;
-  for(const auto& o : nodes_around) if(o.second.size() > 1) ++shared;
-  EXPECT_GE(shared, 2u) << "offset nodes shared by the node curves of the ridge's two nodes";
-  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "hip roof");
-  // against the B-rep: the type of nearly all of the surface, and one face patch per plane
-  std::vector<std::size_t> patch(p.mesh.number_of_faces()), source(p.mesh.number_of_faces());
-  std::vector<PL::Cell_type> type(p.mesh.number_of_faces());
-  PL::label_faces_with_patch_layout(p.mesh, r.graph, r.layout, boost::make_iterator_property_map(patch.begin(), get(boost::face_index, p.mesh)),
-                                    boost::make_iterator_property_map(type.begin(), get(boost::face_index, p.mesh)));
+  std::vector<std::size_t> patch;
+  std::vector<PL::Cell_type> type;
+};
+
+Labels label(const cad::Part& p, const Result& r)
+{
+  Labels l;
+  l.patch.resize(p.mesh.number_of_faces());
+  l.type.resize(p.mesh.number_of_faces());
+  PL::label_faces_with_patch_layout(p.mesh, r.graph, r.layout, boost::make_iterator_property_map(l.patch.begin(), get(boost::face_index, p.mesh)),
+                                    boost::make_iterator_property_map(l.type.begin(), get(boost::face_index, p.mesh)));
+  return l;
+}
+
+double type_share(const cad::Part& p, const Labels& l)
+{
+  std::vector<std::size_t> source(p.mesh.number_of_faces());
   std::iota(source.begin(), source.end(), std::size_t(0));
-  std::vector<int> t(type.size());
-  for(std::size_t i = 0; i < type.size(); ++i) t[i] = int(type[i]);
-  EXPECT_GE(scoring::score_partition(p.mesh, p.mesh, source, p.surface, p.brep_class, patch, &t).type_share, 0.95);
+  std::vector<int> t(l.type.size());
+  for(std::size_t i = 0; i < l.type.size(); ++i) t[i] = int(l.type[i]);
+  return scoring::score_partition(p.mesh, p.mesh, source, p.surface, p.brep_class, l.patch, &t).type_share;
+}
+
+// Every B-rep plane matched by a cell with area IoU above 0.8.
+void expect_planes_matched(const cad::Part& p, const Labels& l)
+{
   std::map<int, double> plane_area;
   std::map<std::size_t, double> patch_area;
   std::map<std::pair<int, std::size_t>, double> both;
   for(face_descriptor f : p.mesh.faces())
   {
     const double a = CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, p.mesh));
-    patch_area[patch[f]] += a;
+    patch_area[l.patch[f]] += a;
     if(p.brep_class[f] != cad::PLANE) continue;
     plane_area[p.surface[f]] += a;
-    both[std::make_pair(p.surface[f], patch[f])] += a;
+    both[std::make_pair(p.surface[f], l.patch[f])] += a;
   }
   for(const auto& plane : plane_area)
   {
@@ -255,8 +260,129 @@ TEST(UnusualInput, NodesWhoseOffsetNodesCoincide)
     for(const auto& b : both)
       if(b.first.first == plane.first)
         best = std::max(best, b.second / (plane.second + patch_area[b.first.second] - b.second));
-    EXPECT_GT(best, 0.8) << "B-rep plane " << plane.first;
+    EXPECT_GT(best, 0.8) << p.name << ": B-rep plane " << plane.first;
   }
+}
+
+// The B-rep blends of the roof's top (every vertex above z = 1.9, the eaves are at 1 and
+// the ridge at about 1.98): the ridge fillet and the node blends at its two ends.
+std::set<int> ridge_blends(const cad::Part& p)
+{
+  std::map<int, double> lowest;
+  for(face_descriptor f : p.mesh.faces())
+  {
+    if(p.brep_class[f] == cad::PLANE) continue;
+    double& z = lowest.emplace(p.surface[f], std::numeric_limits<double>::infinity()).first->second;
+    for(vertex_descriptor v : CGAL::vertices_around_face(p.mesh.halfedge(f), p.mesh)) z = std::min(z, p.mesh.point(v).z());
+  }
+  std::set<int> out;
+  for(const auto& s : lowest) if(s.second > 1.9) out.insert(s.first);
+  return out;
+}
+
+// The feature-graph nodes at the ridge's ends (above z = 1.9).
+std::vector<std::size_t> ridge_nodes(const Mesh& m, const Result& r)
+{
+  std::vector<std::size_t> out;
+  for(std::size_t n = 0; n < r.graph.nodes.size(); ++n)
+    if(m.point(r.graph.nodes[n].vertex).z() > 1.9) out.push_back(n);
+  return out;
+}
+
+// The offset nodes that node curves of two different nodes end at.
+std::size_t offset_nodes_of_two_nodes(const Result& r)
+{
+  std::map<std::size_t, std::set<std::size_t>> nodes_around;
+  for(const auto& c : r.layout.curves)
+    if(c.type == PL::Layout_curve_type::NODE) { nodes_around[c.start].insert(c.node); nodes_around[c.end].insert(c.node); }
+  std::size_t shared = 0;
+  for(const auto& o : nodes_around) if(o.second.size() > 1) ++shared;
+  return shared;
+}
+
+} // namespace
+
+TEST(UnusualInput, ShortRidgeKeepsTheCornersOfItsFaces)
+{
+  // A hip roof whose ridge (0.2 long, under three edges) is shorter than its fillets'
+  // radius (0.3): the node blends at its ends nearly touch. Each long roof face has its
+  // own corner at each end of the ridge, the ridge's length apart; at each eave corner
+  // four faces meet at one vertex of the B-rep, one node of four regions.
+  const cad::Part p = cad::load("small_hip_roof");
+  const Result r = run(p.mesh);
+  EXPECT_EQ(r.graph.regions.size(), 9u);
+  std::size_t four_region_nodes = 0;
+  for(const auto& n : r.graph.nodes) if(n.regions.size() == 4) ++four_region_nodes;
+  EXPECT_EQ(four_region_nodes, 4u) << "the eave corners";
+  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "hip roof");
+  // the ridge's length from the B-rep: the extent of the ridge fillet along the ridge (x)
+  double ridge_from = std::numeric_limits<double>::infinity(), ridge_to = -ridge_from;
+  const std::set<int> top = ridge_blends(p);
+  ASSERT_EQ(top.size(), 3u) << "the ridge fillet and its two node blends";
+  for(face_descriptor f : p.mesh.faces())
+    if(top.count(p.surface[f]) && p.brep_class[f] == cad::FILLET)
+      for(vertex_descriptor v : CGAL::vertices_around_face(p.mesh.halfedge(f), p.mesh))
+      {
+        ridge_from = std::min(ridge_from, p.mesh.point(v).x());
+        ridge_to = std::max(ridge_to, p.mesh.point(v).x());
+      }
+  EXPECT_NEAR(ridge_to - ridge_from, 0.2, 1e-3);
+  // in each of the two faces along the ridge, the offset nodes of its two nodes
+  const std::vector<std::size_t> ends = ridge_nodes(p.mesh, r);
+  ASSERT_EQ(ends.size(), 2u);
+  const auto& r0 = r.graph.nodes[ends[0]].regions;
+  const auto& r1 = r.graph.nodes[ends[1]].regions;
+  std::vector<std::size_t> long_faces;
+  std::set_intersection(r0.begin(), r0.end(), r1.begin(), r1.end(), std::back_inserter(long_faces));
+  ASSERT_EQ(long_faces.size(), 2u);
+  const double h = 0.075; // the mesh size
+  for(std::size_t face : long_faces)
+  {
+    std::vector<K::Point_3> corners[2];
+    for(const auto& o : r.layout.offset_nodes)
+      for(int k = 0; k < 2; ++k)
+        if(o.node == ends[k] && o.region == face && o.edge == r.layout.none)
+          corners[k].push_back(CGAL::Polygon_mesh_processing::construct_point(o.location, p.mesh));
+    ASSERT_EQ(corners[0].size(), 1u);
+    ASSERT_EQ(corners[1].size(), 1u);
+    EXPECT_NEAR(std::sqrt(CGAL::squared_distance(corners[0][0], corners[1][0])), ridge_to - ridge_from, 0.5 * h) << "region " << face;
+  }
+  EXPECT_EQ(offset_nodes_of_two_nodes(r), 0u);
+  // against the B-rep: the type of nearly all of the surface, one face patch per plane
+  // (SplitAlongPatchLayout matches every surface, the ridge's blends too)
+  const Labels l = label(p, r);
+  EXPECT_GE(type_share(p, l), 0.97);
+  expect_planes_matched(p, l);
+}
+
+TEST(UnusualInput, NodesWhoseOffsetNodesCoincide)
+{
+  // The same roof with a ridge 0.04 long, about half an edge: its two nodes are one
+  // point at the resolution of the mesh, and so are their offset nodes in the two long
+  // faces (paper, figure 9); the ridge fillet and its two node blends make one node patch.
+  const cad::Part p = cad::load("short_ridge_roof");
+  const Result r = run(p.mesh);
+  EXPECT_EQ(r.graph.regions.size(), 9u);
+  ASSERT_EQ(ridge_nodes(p.mesh, r).size(), 2u);
+  EXPECT_GE(offset_nodes_of_two_nodes(r), 2u) << "offset nodes shared by the node curves of the ridge's two nodes";
+  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "short ridge");
+  const Labels l = label(p, r);
+  const std::set<int> top = ridge_blends(p);
+  ASSERT_EQ(top.size(), 3u) << "the ridge fillet and its two node blends";
+  std::map<std::size_t, double> area_in; // of the three, per cell
+  double area = 0;
+  for(face_descriptor f : p.mesh.faces())
+    if(top.count(p.surface[f]))
+    {
+      const double a = CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, p.mesh));
+      area += a;
+      if(l.type[f] == PL::Cell_type::NODE_PATCH) area_in[l.patch[f]] += a;
+    }
+  double most = 0;
+  for(const auto& c : area_in) most = std::max(most, c.second);
+  EXPECT_GT(most, 0.8 * area) << "the ridge's blends in one node patch";
+  EXPECT_GE(type_share(p, l), 0.97);
+  expect_planes_matched(p, l);
 }
 
 TEST(UnusualInput, SharpEdgesWithoutFillets)

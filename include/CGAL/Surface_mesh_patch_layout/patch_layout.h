@@ -123,7 +123,9 @@ feature curves:
    feature curve enter the flat part between 1.5 and 10 fillet radii from the node (the
    parallel to the feature curve through the median of those points where the fitted
    line crosses the curve by more than 15 degrees: an edge as short as its radius, whose
-   points all lie near the blends at its ends). At a
+   points all lie near the blends at its ends). Offset nodes of one region that then lie
+   at one point at the resolution of the mesh (those of two nodes of an edge, closer than
+   the mean edge length) are one. At a
    reflex corner, where the flat part ends in an arc around the node blend, a circle arc
    tangent to the two lines is fitted to those points near the node; its ends become two
    offset nodes and the arc a node curve.
@@ -144,7 +146,9 @@ feature curves:
    and the mean of their normals. Where two feature edges bounding a region meet at a node
    at an angle above `node_split_angle`, the offset node is split in two, each the end of
    its edge's offset curve at the first valid value of its distance function, joined by a
-   node curve (figure 7, right).
+   node curve (figure 7, right); unless the two tangency lines meet at a clear corner
+   (at more than 30 degrees, near the first guess), which is then the one offset node of
+   both curves, as at a corner below that angle.
 4. **Cells**: one face patch per region, bounded by its offset curves; one fillet per
    feature edge, bounded by its two offset curves and two node curves; one node patch per
    node, bounded by its node curves. Where the offset nodes of the two ends of an edge
@@ -167,7 +171,8 @@ Border edges (on an open mesh) are kept as border curves of the face patches the
     \cgalParamDefault{0.5 (half the curve length, as the paper suggests)}
   \cgalParamNEnd
   \cgalParamNBegin{node_split_angle}
-    \cgalParamDescription{the angle, in degrees, between two feature edges at a node above which the offset node between them is split}
+    \cgalParamDescription{the angle, in degrees, between two feature edges at a node above which the offset node between them is split
+      (where their tangency lines do not meet at a clear corner)}
     \cgalParamType{`double`}
     \cgalParamDefault{120}
   \cgalParamNEnd

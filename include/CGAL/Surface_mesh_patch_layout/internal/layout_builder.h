@@ -110,6 +110,7 @@ public:
     make_corner_arcs();
     find_splits();
     refine_offset_nodes();
+    merge_coinciding_offset_nodes();
     layout_.curves.clear();
     // offset curves: computed independently per (edge, side), then appended in order
     std::vector<std::pair<std::size_t, std::size_t>> jobs;
@@ -252,32 +253,46 @@ private:
   {
     layout_.offset_nodes.clear();
     offset_node_of_.clear();
-    std::map<std::pair<std::size_t, std::size_t>, std::size_t> by_region_vertex; // coinciding ones are one
     for(std::size_t n = 0; n < graph_.nodes.size(); ++n)
       for(std::size_t r : graph_.nodes[n].regions)
       {
-        const double flat = flat_threshold(n, r);
-        const vertex_descriptor w = nearest_flat_vertex(graph_.nodes[n].vertex, r, flat);
+        const vertex_descriptor w = nearest_flat_vertex(graph_.nodes[n].vertex, r, flat_threshold(n, r));
         if(w == Graph_traits::null_vertex()) continue;
-        auto key = std::make_pair(r, std::size_t(get(vim_, w)));
-        auto it = by_region_vertex.find(key);
-        // the offset node of a node joined to n by an edge, within an edge length: the
-        // same geometric position at the resolution of the mesh (paper §4.1)
-        for(auto o = by_region_vertex.begin(); it == by_region_vertex.end() && o != by_region_vertex.end(); ++o)
-          if(o->first.first == r && joined(n, layout_.offset_nodes[o->second].node) &&
-             distance(point(w), point(layout_.offset_nodes[o->second].location)) < mean_edge_)
-            it = o;
-        if(it == by_region_vertex.end())
-        {
-          typename Layout::Offset_node o;
-          o.node = n;
-          o.region = r;
-          o.location = location_of_vertex_in_region(w, r);
-          it = by_region_vertex.emplace(key, layout_.offset_nodes.size()).first;
-          layout_.offset_nodes.push_back(o);
-        }
-        offset_node_of_[std::make_pair(n, r)] = it->second;
+        typename Layout::Offset_node o;
+        o.node = n;
+        o.region = r;
+        o.location = location_of_vertex_in_region(w, r);
+        offset_node_of_[std::make_pair(n, r)] = layout_.offset_nodes.size();
+        layout_.offset_nodes.push_back(o);
       }
+  }
+
+  // Offset nodes of one region that lie at the same point at the resolution of the mesh
+  // are one (paper §4.1, the nearby nodes of figure 9): those at the same point, and
+  // those of two nodes joined by an edge within an edge length of each other. Done once
+  // every offset node sits where its own tangency lines put it: the first guesses of
+  // the two nodes of an edge shorter than the blends (a hip roof's ridge) meet halfway,
+  // though the face's corners there are the edge's length apart.
+  void merge_coinciding_offset_nodes()
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> kept; // (node, region) of each offset node kept
+    for(auto& entry : offset_node_of_)
+    {
+      const std::size_t n = entry.first.first, r = entry.first.second;
+      if(is_split(n, r)) continue;
+      const Vec3 p = point(layout_.offset_nodes[entry.second].location);
+      bool merged = false;
+      for(const auto& other : kept)
+      {
+        if(other.second != r) continue;
+        const std::size_t o = offset_node_of_.at(other);
+        const double d = distance(p, point(layout_.offset_nodes[o].location));
+        merged = d == 0 || (d < mean_edge_ && joined(n, other.first));
+        if(merged) { entry.second = o; break; }
+      }
+      if(!merged) kept.push_back(entry.first);
+    }
+    drop_unused_offset_nodes();
   }
 
   // whether nodes a and b are the ends of one feature edge
@@ -421,13 +436,16 @@ private:
   // rounds the corner off and the nearest flat vertex lies inside the face, off the
   // corner. The offset node then moves to the corner itself: the meeting point of the
   // tangency lines of the two edges of the region at the node, when they meet at a clear
-  // angle and near the first guess.
+  // angle and near the first guess. Such a corner is not split, whatever its angle: the
+  // split (paper figure 7) is for edges running on nearly straight, where the corner is
+  // lost in the blur; at the 135 degree corners of a hip roof's faces the rays of a short
+  // ridge would all enter the flat part beside the hips' offset curves, and the ridge
+  // would get no offset curve and no fillet.
   void refine_offset_nodes()
   {
     for(auto& entry : offset_node_of_)
     {
       const std::size_t n = entry.first.first, r = entry.first.second;
-      if(is_split(n, r)) continue;
       const auto bounding = bounding_edges(n, r); // (edge, side)
       if(bounding.size() != 2 || bounding[0].first == bounding[1].first) continue;
       // only at a convex corner: at a reflex one the flat part ends in an arc around the
@@ -449,6 +467,7 @@ private:
       const Face_location l = projection_.project(corner, node.location.first);
       if(region_of(l.first) != r) continue;
       node.location = l;
+      split_.erase(entry.first);
     }
   }
 
