@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <vector>
@@ -19,6 +20,7 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 using cad::Mesh;
 typedef cad::K K;
 typedef Mesh::Face_index face_descriptor;
+typedef Mesh::Vertex_index vertex_descriptor;
 typedef PL::Patch_layout<Mesh, K::FT> Layout;
 typedef PL::Feature_graph<Mesh> Graph;
 
@@ -243,6 +245,35 @@ TEST(PatchLayout, OffsetDistanceFollowsTheVariableRadius)
   // the distance from the middle of a fillet to its tangency line is pi r / 4: it grows
   // with the radius, 0.35 / 0.12 = 2.9 times; the ends near the corners are blurred
   EXPECT_GT(largest_ratio, 1.8);
+}
+
+TEST(PatchLayout, OffsetNodesAtTheFaceCornersOfTaperedFillets)
+{
+  // The offset node of a face at a node is the face's corner: the point where the B-rep
+  // plane touches the node blend (a vertex of both in the mesh). small_tapered's fillets
+  // change their radius smoothly, slowest at their ends, so their tangency lines bend
+  // and a line fitted along the whole fillet misses the corner by more than half an edge.
+  const cad::Part p = cad::load(SMPL_VARIABLE_RADIUS_PART);
+  const Layout L = run(p.mesh).layout;
+  const double h = mean_edge_length(p.mesh);
+  std::map<vertex_descriptor, std::set<int>> classes_around;
+  for(face_descriptor f : p.mesh.faces())
+    for(vertex_descriptor v : CGAL::vertices_around_face(p.mesh.halfedge(f), p.mesh)) classes_around[v].insert(p.brep_class[f]);
+  std::vector<K::Point_3> corners;
+  for(const auto& v : classes_around)
+    if(v.second.count(cad::PLANE) && v.second.count(cad::NODE_BLEND)) corners.push_back(p.mesh.point(v.first));
+  ASSERT_FALSE(corners.empty());
+  std::vector<double> d;
+  for(const auto& o : L.offset_nodes)
+  {
+    if(o.edge != Layout::none) continue; // the halves of a split, the ends of a corner arc
+    const K::Point_3 q = PMP::construct_point(o.location, p.mesh);
+    double nearest = std::numeric_limits<double>::infinity();
+    for(const K::Point_3& c : corners) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(q, c)));
+    d.push_back(nearest / h);
+  }
+  ASSERT_GE(d.size(), 16u); // of the 8 x 3 face corners, those without an arc
+  EXPECT_LT(*std::max_element(d.begin(), d.end()), 0.5) << "edge lengths from the nearest B-rep face corner";
 }
 
 TEST(PatchLayout, MirroredConvolutionKeepsEndsAndLines)

@@ -120,10 +120,12 @@ feature curves:
    flat in any case. At a convex corner of the region's flat part, which the blurred
    curvature rounds off, the offset node moves to the corner itself: where the tangency
    lines of the two fillets meet, each a line fitted to the points where rays from its
-   feature curve enter the flat part between 1.5 and 10 fillet radii from the node (the
-   parallel to the feature curve through the median of those points where the fitted
-   line crosses the curve by more than 15 degrees: an edge as short as its radius, whose
-   points all lie near the blends at its ends). Offset nodes of one region that then lie
+   feature curve enter the flat part between 1.5 and 10 fillet radii from the node
+   (between 1.5 and 4.5 where the radius changes by more than a quarter over that
+   window: the tangency line of a fillet of variable radius bends; and the parallel to
+   the feature curve through the median of those points where the fitted line crosses
+   the curve by more than 15 degrees beyond what the change of radius explains: an edge
+   as short as its radius, whose points all lie near the blends at its ends). Offset nodes of one region that then lie
    at one point at the resolution of the mesh (those of two nodes of an edge, closer than
    the mean edge length) are one. At a
    reflex corner, where the flat part ends in an arc around the node blend, a circle arc

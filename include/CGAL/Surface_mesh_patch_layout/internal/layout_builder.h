@@ -360,6 +360,13 @@ private:
     const double from = std::min(from_radii * rad, 0.3 * L), to = std::min(to_radii * rad, L - from);
     if(!(to > from)) return false;
     const bool at_start = edge.source_node == n;
+    const double s0 = at_start ? from : L - from, s1 = at_start ? to : L - to;
+    const double r0 = radius_along(e, pl.index_at(s0)), r1 = radius_along(e, pl.index_at(s1));
+    // A fillet whose radius changes along the window (by more than a quarter; noise
+    // changes the estimate by up to a fifth) has a tangency line that bends: CAD kernels
+    // vary the radius smoothly, slowest at the ends. Near the node only, then.
+    if(std::abs(r1 - r0) > 0.25 * std::max(r0, r1) && to_radii > from_radii + tapered_window)
+      return tangency_line_near(e, side, n, origin, direction, from_radii, from_radii + tapered_window);
     std::vector<Vec3> hits;
     // a ray per edge length, but at most 48: the error of the fitted direction falls with
     // the square root of their number, and on a fine mesh a ray per edge over 8.5 radii
@@ -373,21 +380,38 @@ private:
       if(std::isfinite(d)) hits.push_back(point(shoot_to(start.first, start.second, d)));
     }
     if(!fit_line(hits, origin, direction)) return false;
-    // A fillet's tangency line runs along its spine (to a few degrees on a tapered one).
-    // On an edge about as short as its radius the window lies in the node blends at both
-    // ends, the hits bend with them and the fitted line can cross the spine by 40 degrees:
-    // then the line is the parallel to the spine through the hit at the median distance.
-    const Vec3 a = pl.at(at_start ? from : L - from).first;
-    const Vec3 spine = normalized(pl.at(at_start ? to : L - to).first - a);
-    if(std::abs(dot(spine, direction)) > std::cos(max_tangency_line_tilt * M_PI / 180)) return true;
+    // A fillet's tangency line runs along its spine, or as far off it as the radius
+    // changes along the window (a tapered fillet: atan of the change of radius over the
+    // window's length). On an edge about as short as its radius the window lies in the
+    // node blends at both ends, the hits bend with them and the fitted line can cross the
+    // spine by 40 degrees: if it is more than 15 degrees further off than the taper
+    // explains, the line is the parallel to the spine through the hit at the median
+    // distance, within the face.
+    const Vec3 a = pl.at(s0).first;
+    const Vec3 spine = normalized(pl.at(s1).first - a);
+    const double taper = std::atan(std::abs(r1 - r0) / (to - from));
+    if(std::acos(std::min(1., std::abs(dot(spine, direction)))) < taper + max_tangency_line_tilt * M_PI / 180) return true;
     std::vector<std::pair<double, std::size_t>> off(hits.size());
     for(std::size_t k = 0; k < hits.size(); ++k) off[k] = std::make_pair(distance_to_line(hits[k], a, spine), k);
     std::nth_element(off.begin(), off.begin() + off.size() / 2, off.end());
     origin = hits[off[off.size() / 2].second];
-    direction = spine;
-    return true;
+    const Vec3 normal = walker_.face_normal(projection_.project(origin, pl.face[pl.index_at(s0)]).first);
+    direction = normalized(tangential(spine, normal));
+    return squared_norm(direction) > 0;
   }
-  static constexpr double max_tangency_line_tilt = 15; // degrees
+  static constexpr double max_tangency_line_tilt = 15; // degrees, beyond what a taper explains
+  static constexpr double tapered_window = 3;          // fillet radii: the window on a tapered fillet
+
+  // The fillet radius of edge e near the i-th sample of its feature curve: the inverse
+  // of the median |k_max| of the five samples around there.
+  double radius_along(std::size_t e, std::size_t i) const
+  {
+    const auto& locations = feature_curves_[e].locations;
+    std::vector<double> k;
+    for(std::size_t j = i >= 2 ? i - 2 : 0; j <= i + 2 && j < locations.size(); ++j) k.push_back(k_at(locations[j]));
+    std::nth_element(k.begin(), k.begin() + k.size() / 2, k.end());
+    return k[k.size() / 2] > 0 ? 1 / k[k.size() / 2] : 0.;
+  }
 
   // The line through the points, robust to a few far off: a ray near the other end of
   // the edge can run along the next blend and enter the flat part far from the tangency
