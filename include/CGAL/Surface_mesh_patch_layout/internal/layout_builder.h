@@ -20,6 +20,7 @@
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -275,36 +276,28 @@ private:
   // though the face's corners there are the edge's length apart.
   void merge_coinciding_offset_nodes()
   {
-    std::vector<std::pair<std::size_t, std::size_t>> kept; // (node, region) of each offset node kept
-    for(auto& entry : offset_node_of_)
+    std::map<std::pair<std::size_t, std::array<double, 3>>, std::size_t> at_point; // (region, position): offset node
+    for(auto& entry : offset_node_of_) // by node: the nodes before n are done
     {
       const std::size_t n = entry.first.first, r = entry.first.second;
       if(is_split(n, r)) continue;
       const Vec3 p = point(layout_.offset_nodes[entry.second].location);
+      const auto same = at_point.find(std::make_pair(r, std::array<double, 3>{p.x, p.y, p.z}));
+      if(same != at_point.end()) { entry.second = same->second; continue; }
       bool merged = false;
-      for(const auto& other : kept)
+      for(std::size_t e : graph_.nodes[n].edges)
       {
-        if(other.second != r) continue;
-        const std::size_t o = offset_node_of_.at(other);
-        const double d = distance(p, point(layout_.offset_nodes[o].location));
-        merged = d == 0 || (d < mean_edge_ && joined(n, other.first));
-        if(merged) { entry.second = o; break; }
+        const auto& edge = graph_.edges[e];
+        if(edge.is_closed()) continue;
+        const std::size_t m = edge.source_node == n ? edge.target_node : edge.source_node;
+        const auto other = offset_node_of_.find(std::make_pair(m, r));
+        if(m >= n || other == offset_node_of_.end() || is_split(m, r)) continue;
+        merged = distance(p, point(layout_.offset_nodes[other->second].location)) < mean_edge_;
+        if(merged) { entry.second = other->second; break; }
       }
-      if(!merged) kept.push_back(entry.first);
+      if(!merged) at_point.emplace(std::make_pair(r, std::array<double, 3>{p.x, p.y, p.z}), entry.second);
     }
     drop_unused_offset_nodes();
-  }
-
-  // whether nodes a and b are the ends of one feature edge
-  bool joined(std::size_t a, std::size_t b) const
-  {
-    for(std::size_t e : graph_.nodes[a].edges)
-    {
-      const auto& edge = graph_.edges[e];
-      if(!edge.is_closed() && ((edge.source_node == a && edge.target_node == b) || (edge.source_node == b && edge.target_node == a)))
-        return true;
-    }
-    return false;
   }
 
   // Dijkstra on the mesh graph from v to the nearest vertex of the flat part of region r.
