@@ -153,6 +153,9 @@ PARTS = {
     # the same roof with a ridge 0.04 long, about half an edge: its two nodes are one
     # point at the resolution of the mesh
     "short_ridge_roof": (hip_roof_part(3.04, 3.0, 1.0, 35, 0.3), 0.075, {}),
+    # steeper (45 degrees): the regions at each eave corner meet at two vertices an edge
+    # apart, two nodes of three regions and a tiny edge
+    "steep_hip_roof": (hip_roof_part(3.3, 3.0, 1.0, 45, 0.3), 0.075, {}),
     # the slot's walls: plane strips 0.2 wide (four edges) between two fillets
     "narrow_walls": (slot_part(0.25), 0.05, {}),
 }

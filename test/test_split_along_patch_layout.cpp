@@ -150,8 +150,10 @@ TEST(SplitAlongPatchLayout, NewVerticesLieOnTheCurves)
 
 // Parts whose every B-rep surface must be matched: boxes with sphere corners, L-bracket
 // and slot with torus blends at reflex corners, an open tray (cut-open blends excluded),
-// a pocket (blends where a concave fillet meets convex ones), a hip roof whose ridge is
-// shorter than its fillets' radius (the node blends at its ends nearly touch), and a slot
+// a pocket (blends where a concave fillet meets convex ones), hip roofs whose ridge is
+// shorter than its fillets' radius (the node blends at its ends nearly touch; at the
+// steep one's eave corners, where four faces meet at one vertex, the regions meet at two
+// vertices an edge apart), and a slot
 // whose walls are plane strips four edges wide between two fillets, with fillets at their
 // ends as short as the strips are wide (a curvature kernel wider than an edge left the
 // strips without flat faces: no region, no face patch, 19 of 50 surfaces matched with
@@ -159,7 +161,7 @@ TEST(SplitAlongPatchLayout, NewVerticesLieOnTheCurves)
 // ridge fillet 1.3 edges wide) are scored by benchmark/score_parts but not held to this
 // bar (some of their node blends are matched below IoU 0.8).
 #ifndef SMPL_CELL_PARTS
-#define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray", "small_pocket", "small_hip_roof", "narrow_walls"
+#define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray", "small_pocket", "small_hip_roof", "steep_hip_roof", "narrow_walls"
 #endif
 
 class CellsOnPart : public ::testing::TestWithParam<std::string> {};

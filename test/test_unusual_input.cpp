@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -383,6 +384,34 @@ TEST(UnusualInput, NodesWhoseOffsetNodesCoincide)
   EXPECT_GT(most, 0.8 * area) << "the ridge's blends in one node patch";
   EXPECT_GE(type_share(p, l), 0.97);
   expect_planes_matched(p, l);
+}
+
+TEST(UnusualInput, TinyEdgeBetweenTwoNodesIsOneNodePatch)
+{
+  // At the eave corners of a roof pitched at 45 degrees four B-rep faces meet at one
+  // vertex, but the regions grown on the mesh meet at two vertices an edge apart: two
+  // nodes and an edge shorter than two edge lengths between them. The edge's direction is
+  // noise; it gets no fillet, the offset nodes of its two nodes are one on both sides,
+  // and the two nodes have one node patch (SplitAlongPatchLayout matches every surface).
+  const cad::Part p = cad::load("steep_hip_roof");
+  const Result r = run(p.mesh);
+  const double h = 0.075; // the mesh size
+  std::size_t tiny = 0;
+  for(std::size_t e = 0; e < r.graph.edges.size(); ++e)
+  {
+    const auto& edge = r.graph.edges[e];
+    if(edge.is_border() || edge.is_closed()) continue;
+    const auto vs = r.graph.edge_vertices(e, p.mesh);
+    double length = 0;
+    for(std::size_t k = 0; k + 1 < vs.size(); ++k) length += std::sqrt(CGAL::squared_distance(p.mesh.point(vs[k]), p.mesh.point(vs[k + 1])));
+    if(length > h) continue;
+    ++tiny;
+    EXPECT_NE(std::find(r.layout.edges_not_offset.begin(), r.layout.edges_not_offset.end(), e), r.layout.edges_not_offset.end())
+      << "edge " << e << " (" << length << " long) is offset";
+  }
+  ASSERT_GE(tiny, 2u) << "the premise: eave corners as two nodes and a tiny edge";
+  EXPECT_GE(offset_nodes_of_two_nodes(r), 2 * tiny);
+  invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "steep hip roof");
 }
 
 TEST(UnusualInput, SharpEdgesWithoutFillets)

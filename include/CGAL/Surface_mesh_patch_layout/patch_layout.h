@@ -155,7 +155,11 @@ feature curves:
    feature edge, bounded by its two offset curves and two node curves; one node patch per
    node, bounded by its node curves. Where the offset nodes of the two ends of an edge
    coincide on a side (a very short edge), the edge is not offset, and the node patches of
-   its nodes are one (figure 9, bottom right).
+   its nodes are one (figure 9, bottom right). An edge between two nodes shorter than two
+   mean edge lengths is such an edge in any case: where four faces meet at one vertex,
+   the regions grown on the mesh often meet at two vertices instead. Its direction is
+   noise: it splits no offset node, its nodes' offset nodes are one in both its regions,
+   and the corner of each is where the tangency lines of the edges beyond it meet.
 
 Border edges (on an open mesh) are kept as border curves of the face patches they bound.
 

@@ -107,6 +107,7 @@ public:
   Layout build()
   {
     blend_curvature();
+    find_tiny_edges();
     make_offset_nodes();
     make_corner_arcs();
     find_splits();
@@ -207,6 +208,22 @@ private:
     }
   }
 
+  // Edges between two nodes shorter than two edge lengths: where four faces meet at one
+  // vertex of the B-rep (the eave corner of a hip roof), the regions grown on the mesh
+  // rarely meet at one vertex, and the node becomes two nodes and such an edge. Its
+  // direction is noise: it takes no part in a split, and the offset nodes of its two
+  // nodes are one in each region, so that the two nodes get one node patch.
+  void find_tiny_edges()
+  {
+    tiny_.assign(graph_.edges.size(), 0);
+    for(std::size_t e = 0; e < graph_.edges.size(); ++e)
+    {
+      const auto& edge = graph_.edges[e];
+      if(edge.is_border() || edge.is_closed() || edge.source_node == edge.target_node) continue;
+      tiny_[e] = polyline_of(e).length() < 2 * mean_edge_;
+    }
+  }
+
   // The curvature below which region r counts as flat around node `n`: half of the
   // smallest blend curvature around there, that of the node blend itself (at the node)
   // or of the edges of the node that bound r.
@@ -270,7 +287,8 @@ private:
 
   // Offset nodes of one region that lie at the same point at the resolution of the mesh
   // are one (paper §4.1, the nearby nodes of figure 9): those at the same point, and
-  // those of two nodes joined by an edge within an edge length of each other. Done once
+  // those of two nodes joined by an edge within an edge length of each other or by a tiny
+  // edge (see find_tiny_edges()). Done once
   // every offset node sits where its own tangency lines put it: the first guesses of
   // the two nodes of an edge shorter than the blends (a hip roof's ridge) meet halfway,
   // though the face's corners there are the edge's length apart.
@@ -292,7 +310,7 @@ private:
         const std::size_t m = edge.source_node == n ? edge.target_node : edge.source_node;
         const auto other = offset_node_of_.find(std::make_pair(m, r));
         if(m >= n || other == offset_node_of_.end() || is_split(m, r)) continue;
-        merged = distance(p, point(layout_.offset_nodes[other->second].location)) < mean_edge_;
+        merged = tiny_[e] || distance(p, point(layout_.offset_nodes[other->second].location)) < mean_edge_;
         if(merged) { entry.second = other->second; break; }
       }
       if(!merged) at_point.emplace(std::make_pair(r, std::array<double, 3>{p.x, p.y, p.z}), entry.second);
@@ -465,12 +483,31 @@ private:
       const std::size_t n = entry.first.first, r = entry.first.second;
       const auto bounding = bounding_edges(n, r); // (edge, side)
       if(bounding.size() != 2 || bounding[0].first == bounding[1].first) continue;
+      // the two edges whose tangency lines make the corner, each with the node it is
+      // fitted near: past a tiny edge, the next edge of r at the tiny edge's other node
+      std::array<std::tuple<std::size_t, std::size_t, std::size_t>, 2> sides; // (edge, side, node)
+      bool found = true;
+      for(int k = 0; k < 2; ++k)
+      {
+        const std::size_t e = bounding[k].first;
+        sides[k] = std::make_tuple(e, bounding[k].second, n);
+        if(!tiny_[e]) continue;
+        const std::size_t m = graph_.edges[e].source_node == n ? graph_.edges[e].target_node : graph_.edges[e].source_node;
+        std::vector<std::pair<std::size_t, std::size_t>> next;
+        for(const auto& b : bounding_edges(m, r)) if(b.first != e && !tiny_[b.first]) next.push_back(b);
+        found = found && next.size() == 1;
+        if(next.size() == 1) sides[k] = std::make_tuple(next[0].first, next[0].second, m);
+      }
+      if(!found) continue;
+      const std::size_t e1 = std::get<0>(sides[0]), e2 = std::get<0>(sides[1]);
+      const std::size_t n1 = std::get<2>(sides[0]), n2 = std::get<2>(sides[1]);
+      if(e1 == e2) continue;
       // only at a convex corner: at a reflex one the flat part ends in an arc around the
       // node blend, which the nearest flat vertex already lies on
-      if(interior_angle(n, r, bounding[0].first, bounding[1].first) > M_PI * 0.9) continue;
+      if(interior_angle(n, r, tangent_at_node(e1, n1), tangent_at_node(e2, n2)) > M_PI * 0.9) continue;
       Vec3 o1, d1, o2, d2;
-      if(!tangency_line_near(bounding[0].first, bounding[0].second, n, o1, d1) ||
-         !tangency_line_near(bounding[1].first, bounding[1].second, n, o2, d2)) continue;
+      if(!tangency_line_near(e1, std::get<1>(sides[0]), n1, o1, d1) ||
+         !tangency_line_near(e2, std::get<1>(sides[1]), n2, o2, d2)) continue;
       const double c = dot(d1, d2);
       if(std::abs(c) > std::cos(30 * M_PI / 180)) continue; // nearly parallel: no clear corner
       // the closest points of the two lines
@@ -700,7 +737,11 @@ private:
   // run straight on, 270 at the inner corner of an L- or U-shaped face.
   double interior_angle(std::size_t n, std::size_t r, std::size_t e1, std::size_t e2) const
   {
-    const Vec3 t1 = tangent_at_node(e1, n), t2 = tangent_at_node(e2, n);
+    return interior_angle(n, r, tangent_at_node(e1, n), tangent_at_node(e2, n));
+  }
+  // the same between the directions t1 and t2 of two edges leaving the node
+  double interior_angle(std::size_t n, std::size_t r, const Vec3& t1, const Vec3& t2) const
+  {
     const double unsigned_angle = std::acos(std::max(-1., std::min(1., dot(t1, t2))));
     auto it = offset_node_of_.find(std::make_pair(n, r));
     if(it == offset_node_of_.end()) return unsigned_angle;
@@ -730,6 +771,7 @@ private:
           if(!edge.is_border() && (edge.left_region == r || edge.right_region == r)) bounding.push_back(e);
         }
         if(bounding.size() != 2 || bounding[0] == bounding[1] || corners_.count(std::make_pair(n, r))) continue;
+        if(tiny_[bounding[0]] || tiny_[bounding[1]]) continue;
         const double c = dot(tangent_at_node(bounding[0], n), tangent_at_node(bounding[1], n));
         if(std::acos(std::max(-1., std::min(1., c))) > split_angle_) split_.insert(std::make_pair(n, r));
       }
@@ -1223,6 +1265,7 @@ private:
   double mean_edge_ = 0;
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_node_of_; // (node, region)
   std::set<std::pair<std::size_t, std::size_t>> split_;                      // (node, region)
+  std::vector<char> tiny_;                                                    // per edge, see find_tiny_edges()
   struct Corner_curve { std::size_t node = none, start = none, end = none; std::vector<Face_location> locations; };
   std::map<std::tuple<std::size_t, std::size_t, std::size_t>, std::size_t> corner_node_of_; // (node, region, edge)
   std::set<std::pair<std::size_t, std::size_t>> corners_;                    // (node, region) with an arc
