@@ -150,9 +150,9 @@ PARTS = {
     "thin_plate": (box_part(4, 3, 0.7, 0.2), 0.045, {}),
     "small_disc": (disc_part(0.15), 0.05, {}),
     "small_hip_roof": (hip_roof_part(3.2, 3.0, 1.0, 35, 0.3), 0.075, {}),
-    # the same roof with a ridge 0.04 long, about half an edge: its two nodes are one
+    # the same roof with a ridge 0.02 long, a quarter of an edge: its two nodes are one
     # point at the resolution of the mesh
-    "short_ridge_roof": (hip_roof_part(3.04, 3.0, 1.0, 35, 0.3), 0.075, {}),
+    "short_ridge_roof": (hip_roof_part(3.02, 3.0, 1.0, 35, 0.3), 0.075, {}),
     # steeper (45 degrees): the regions at each eave corner meet at two vertices an edge
     # apart, two nodes of three regions and a tiny edge
     "steep_hip_roof": (hip_roof_part(3.3, 3.0, 1.0, 45, 0.3), 0.075, {}),

@@ -6,6 +6,9 @@
 
 #include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
 
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -274,6 +277,40 @@ TEST(PatchLayout, OffsetNodesAtTheFaceCornersOfTaperedFillets)
   }
   ASSERT_GE(d.size(), 16u); // of the 8 x 3 face corners, those without an arc
   EXPECT_LT(*std::max_element(d.begin(), d.end()), 0.5) << "edge lengths from the nearest B-rep face corner";
+}
+
+TEST(PatchLayout, ShallowRidgeOffsetCurvesOnItsTangencyLines)
+{
+  // small_gable's ridge fillet joins two roof planes 19 degrees apart: it is 0.066 wide,
+  // 1.3 edges, narrower than the blur of the curvature, whose half height lies a quarter
+  // to a third of an edge outside its tangency lines (on average along the curve). Its
+  // offset curves must follow them.
+  const cad::Part p = cad::load("small_gable");
+  const Layout_run r = run(p.mesh);
+  const double h = mean_edge_length(p.mesh);
+  // the planes' normals, from the B-rep faces
+  std::map<int, K::Vector_3> normal;
+  for(face_descriptor f : p.mesh.faces())
+    if(p.brep_class[f] == cad::PLANE)
+    {
+      const auto& it = normal.emplace(p.surface[f], K::Vector_3(0, 0, 0)).first;
+      it->second = it->second + PMP::compute_face_normal(f, p.mesh) * CGAL::to_double(PMP::face_area(f, p.mesh));
+    }
+  const auto plane_borders = boundaries(p, cad::PLANE, {cad::FILLET, cad::NODE_BLEND});
+  std::size_t ridge_curves = 0;
+  for(const auto& c : r.layout.curves)
+  {
+    if(c.type != PL::Layout_curve_type::OFFSET) continue;
+    const auto& edge = r.graph.edges[c.edge];
+    K::Vector_3 a = normal.at(plane_of_region(p, r.graph, edge.left_region)), b = normal.at(plane_of_region(p, r.graph, edge.right_region));
+    const double angle = std::acos(a * b / std::sqrt(a.squared_length() * b.squared_length())) * 180 / M_PI;
+    if(angle > 30) continue; // not the ridge
+    ++ridge_curves;
+    std::vector<double> d;
+    for(const auto& l : c.locations) d.push_back(distance_to(PMP::construct_point(l, p.mesh), plane_borders.at(plane_of_region(p, r.graph, c.region))) / h);
+    EXPECT_LT(stats(d).mean, 0.15) << "edge lengths from the tangency line";
+  }
+  EXPECT_EQ(ridge_curves, 2u);
 }
 
 TEST(PatchLayout, MirroredConvolutionKeepsEndsAndLines)

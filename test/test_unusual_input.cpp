@@ -358,7 +358,7 @@ TEST(UnusualInput, ShortRidgeKeepsTheCornersOfItsFaces)
 
 TEST(UnusualInput, NodesWhoseOffsetNodesCoincide)
 {
-  // The same roof with a ridge 0.04 long, about half an edge: its two nodes are one
+  // The same roof with a ridge 0.02 long, a quarter of an edge: its two nodes are one
   // point at the resolution of the mesh, and so are their offset nodes in the two long
   // faces (paper, figure 9); the ridge fillet and its two node blends make one node patch.
   const cad::Part p = cad::load("short_ridge_roof");

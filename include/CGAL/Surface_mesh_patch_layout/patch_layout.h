@@ -135,7 +135,11 @@ feature curves:
    the foot points of its two offset nodes; from each sample a straightest geodesic is shot
    perpendicular to the curve into the region until it enters the flat part (where
    `|k_max|` falls below half of its largest value along the ray, or an initial face;
-   this adapts to fillets of variable radius). Its length is
+   this adapts to fillets of variable radius; on a clean mesh, whose flat faces are
+   exactly flat, a ray that gets there within two edge lengths stops at the first face
+   whose normal is within half a degree of the plane's, if that comes first: a blend
+   narrower than the blur of the curvature, a shallow ridge, has its half height
+   further out). Its length is
    the distance function `d`, undefined where the ray leaves the region first. Undefined
    values are interpolated, `d` is extended by mirroring at both ends,
    `d(a - x) = 2 d(a) - d(a + x)` and `d(b + x) = 2 d(b) - d(b - x)`, so that the values at

@@ -101,6 +101,7 @@ public:
     mean_edge_ = 0;
     for(auto e : edges(tm)) mean_edge_ += distance(point(source(halfedge(e, tm), tm)), point(target(halfedge(e, tm), tm)));
     mean_edge_ /= double(std::max<std::size_t>(1, num_edges(tm)));
+    measure_flat_normal_angle();
   }
 
   template <class ConcurrencyTag>
@@ -193,6 +194,33 @@ private:
         if(!boundary[get(him, h)]) seed(face(opposite(h, tm_), tm_), region_[get(fim_, f)]);
     }
   }
+
+  // How flat the flat faces are: the median angle between the normals of two adjacent
+  // initial faces of one region. Zero on a clean CAD mesh, whose planes are exactly
+  // planar; a tenth of a degree or more on a noisy one, where the normals cannot mark the
+  // tangency line (tangency_by_normals() is then off).
+  void measure_flat_normal_angle()
+  {
+    std::vector<double> angles;
+    for(face_descriptor f : faces(tm_))
+    {
+      if(!initial_[get(fim_, f)]) continue;
+      const Vec3 nf = walker_.face_normal(f);
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_))
+      {
+        const face_descriptor g = face(opposite(h, tm_), tm_);
+        if(g == Graph_traits::null_face() || !(get(fim_, g) < get(fim_, f)) || !initial_[get(fim_, g)] || region_of(g) != region_of(f)) continue;
+        angles.push_back(std::acos(std::max(-1., std::min(1., dot(nf, walker_.face_normal(g))))));
+      }
+    }
+    flat_normal_angle_ = 0;
+    if(angles.empty()) return;
+    std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+    const double median = angles[angles.size() / 2];
+    if(median < clean_normal_noise * M_PI / 180) flat_normal_angle_ = flat_normal_tolerance * M_PI / 180;
+  }
+  static constexpr double clean_normal_noise = 0.1;   // degrees: the flat faces of a clean mesh turn less
+  static constexpr double flat_normal_tolerance = 0.5; // degrees: a face this close to the plane's normal is flat
 
   // ---- blend curvature per edge ------------------------------------------------------
   void blend_curvature()
@@ -287,11 +315,13 @@ private:
 
   // Offset nodes of one region that lie at the same point at the resolution of the mesh
   // are one (paper §4.1, the nearby nodes of figure 9): those at the same point, and
-  // those of two nodes joined by an edge within an edge length of each other or by a tiny
-  // edge (see find_tiny_edges()). Done once
+  // those of two nodes joined by an edge within 1.5 edge lengths of each other (the face
+  // corners are placed to half an edge: two corners half an edge apart can come out 1.5
+  // apart) or by a tiny edge (see find_tiny_edges()). Done once
   // every offset node sits where its own tangency lines put it: the first guesses of
   // the two nodes of an edge shorter than the blends (a hip roof's ridge) meet halfway,
   // though the face's corners there are the edge's length apart.
+  static constexpr double coinciding_offset_nodes = 1.0; // mean edge lengths, see below
   void merge_coinciding_offset_nodes()
   {
     std::map<std::pair<std::size_t, std::array<double, 3>>, std::size_t> at_point; // (region, position): offset node
@@ -310,7 +340,7 @@ private:
         const std::size_t m = edge.source_node == n ? edge.target_node : edge.source_node;
         const auto other = offset_node_of_.find(std::make_pair(m, r));
         if(m >= n || other == offset_node_of_.end() || is_split(m, r)) continue;
-        merged = tiny_[e] || distance(p, point(layout_.offset_nodes[other->second].location)) < mean_edge_;
+        merged = tiny_[e] || distance(p, point(layout_.offset_nodes[other->second].location)) < coinciding_offset_nodes * mean_edge_;
         if(merged) { entry.second = other->second; break; }
       }
       if(!merged) at_point.emplace(std::make_pair(r, std::array<double, 3>{p.x, p.y, p.z}), entry.second);
@@ -911,17 +941,50 @@ private:
     for(std::size_t k = 0; k + 1 < pts.size(); ++k)
     {
       const face_descriptor f = cut && k + 2 == pts.size() ? last_walked : pts[k + 1].location.first;
-      if(region_of(f) == r && initial_[get(fim_, f)]) return pts[k + 1].length;
+      if(region_of(f) == r && initial_[get(fim_, f)]) return narrow_blend_tangency(pts[k + 1].length, path, r, k + 1, cut, last_walked);
       const double k0 = k_at(pts[k].location), k1 = k_at(pts[k + 1].location);
       highest = std::max(highest, k0);
       const double flat = 0.5 * highest;
       if(k1 < flat && region_of(f) == r)
       {
         const double u = k0 > k1 ? std::max(0., std::min(1., (k0 - flat) / (k0 - k1))) : 1.;
-        return pts[k].length + u * (pts[k + 1].length - pts[k].length);
+        return narrow_blend_tangency(pts[k].length + u * (pts[k + 1].length - pts[k].length), path, r, k + 1, cut, last_walked);
       }
     }
     return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  // The half height of the blurred curvature step is the tangency line only for a blend
+  // wider than the blur: a narrow one (a shallow ridge, 1.5 edges wide) blurs into a bump
+  // whose half height lies further out, by up to the blur's radius. On a mesh whose flat
+  // faces are flat, the tangency line is where the ray enters the first face as flat as
+  // the plane beyond: its normal within `flat_normal_angle_` of that of the face where
+  // the walk ended (in the plane). Infinite when the test cannot tell (a noisy mesh, or a
+  // blend that turns too little for the noise of the normals), or finds nothing before
+  // point `until`.
+  template <class Path>
+  double narrow_blend_tangency(double by_curvature, const Path& path, std::size_t r, std::size_t until, bool cut, face_descriptor last) const
+  {
+    if(by_curvature > 2 * mean_edge_) return by_curvature; // wider than the blur
+    return std::min(by_curvature, tangency_by_normals(path, r, until, cut, last));
+  }
+  template <class Path>
+  double tangency_by_normals(const Path& path, std::size_t r, std::size_t until, bool cut, face_descriptor last) const
+  {
+    const double none_found = std::numeric_limits<double>::infinity();
+    const auto& pts = path.points;
+    if(!(flat_normal_angle_ > 0) || pts.size() < 2) return none_found;
+    const Vec3 plane = walker_.face_normal(last), blend = walker_.face_normal(pts[0].location.first);
+    const double turned = std::acos(std::max(-1., std::min(1., dot(plane, blend))));
+    if(turned < 4 * flat_normal_angle_) return none_found;
+    const double cos_flat = std::cos(flat_normal_angle_);
+    for(std::size_t k = 1; k <= until && k < pts.size(); ++k)
+    {
+      // the segment from point k - 1 to k lies in the face of point k (see shoot())
+      const face_descriptor f = cut && k + 1 == pts.size() ? last : pts[k].location.first;
+      if(region_of(f) == r && dot(walker_.face_normal(f), plane) > cos_flat) return pts[k - 1].length;
+    }
+    return none_found;
   }
 
   Face_location shoot_to(const Face_location& start, const Vec3& dir, double length) const
@@ -1266,6 +1329,7 @@ private:
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_node_of_; // (node, region)
   std::set<std::pair<std::size_t, std::size_t>> split_;                      // (node, region)
   std::vector<char> tiny_;                                                    // per edge, see find_tiny_edges()
+  double flat_normal_angle_ = 0; // see measure_flat_normal_angle(); 0: the normals are not used
   struct Corner_curve { std::size_t node = none, start = none, end = none; std::vector<Face_location> locations; };
   std::map<std::tuple<std::size_t, std::size_t, std::size_t>, std::size_t> corner_node_of_; // (node, region, edge)
   std::set<std::pair<std::size_t, std::size_t>> corners_;                    // (node, region) with an arc
