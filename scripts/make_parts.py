@@ -42,12 +42,12 @@ def bracket_part(radius):
     return build
 
 
-def gable_part(radius):
-    """A block with a shallow gable roof: on the front and back faces the two roof
-    fillets meet at about 160 degrees, where the offset node splits (paper, figure 7)."""
+def gable_part(radius, ridge_height=1.25):
+    """A block with a shallow gable roof (its ridge at `ridge_height`, the eaves at 1): on
+    the front and back faces the two roof fillets meet at about 160 degrees (at 1.25)."""
     def build():
         occ = gmsh.model.occ
-        pts = [occ.addPoint(x, 0, z) for x, z in [(0, 0), (3, 0), (3, 1), (1.5, 1.25), (0, 1)]]
+        pts = [occ.addPoint(x, 0, z) for x, z in [(0, 0), (3, 0), (3, 1), (1.5, ridge_height), (0, 1)]]
         lines = [occ.addLine(pts[k], pts[(k + 1) % 5]) for k in range(5)]
         face = occ.addPlaneSurface([occ.addCurveLoop(lines)])
         out = occ.extrude([(2, face)], 0, 2, 0)
@@ -143,6 +143,9 @@ PARTS = {
     "small_tapered": (tapered_part(0.12, 0.35), 0.05, {}),
     "small_tray": (slot_part(0.15), 0.045, {"open_bottom": True}),
     "small_gable": (gable_part(0.2), 0.05, {}),
+    # a flatter roof: the front face's fillets meet at 172 degrees, where the corner is
+    # lost in the blur and the offset node splits (paper, figure 7)
+    "flat_gable": (gable_part(0.4, 1.1), 0.05, {}),
     # unusual input (tests of issue 8)
     "small_pocket": (pocket_part(0.1), 0.04, {}),
     "small_sharp_box": (sharp_box_part(), 0.1, {}),

@@ -392,10 +392,11 @@ TEST(PatchLayout, FaceRegionMapGivesTheLayoutOfTheGraph)
 
 TEST(PatchLayout, OffsetNodesSplitWhereFeatureEdgesRunStraightOn)
 {
-  // the gable roof's two fillets meet the front (and the back) face at about 160 degrees:
-  // there the front face's offset node is split in two (paper, figure 7 right), joined
-  // by a node curve; at the other corners (90 degrees) it is not
-  const cad::Part p = cad::load("small_gable");
+  // flat_gable's two roof fillets meet the front (and the back) face at 172 degrees:
+  // their tangency lines cross at 8 degrees, the corner is lost in the blur, and the
+  // front face's offset node is split in two (paper, figure 7 right), joined by a node
+  // curve; at the other corners (90 degrees) it is not
+  const cad::Part p = cad::load("flat_gable");
   const Layout L = run(p.mesh).layout;
   std::size_t halves = 0, split_curves = 0;
   for(const auto& o : L.offset_nodes) halves += (o.edge != Layout::none);
@@ -403,6 +404,33 @@ TEST(PatchLayout, OffsetNodesSplitWhereFeatureEdgesRunStraightOn)
   EXPECT_EQ(halves, 4u);
   EXPECT_EQ(split_curves, 2u);
   EXPECT_EQ(L.number_of_cells(PL::Cell_type::NODE_PATCH), p.count(cad::NODE_BLEND));
+}
+
+TEST(PatchLayout, ClearCornerAboveTheSplitAngleIsNotSplit)
+{
+  // small_gable's roof fillets meet the front face at 160 degrees, above the split angle,
+  // but their tangency lines cross at a clear 20 degrees: the B-rep node blend touches
+  // the face at one point, the corner, and so does the node patch: the offset node is
+  // not split, and lies at the corner
+  const cad::Part p = cad::load("small_gable");
+  const Layout L = run(p.mesh).layout;
+  const double h = mean_edge_length(p.mesh);
+  for(const auto& o : L.offset_nodes) EXPECT_EQ(o.edge, Layout::none) << "a split offset node";
+  // the B-rep corners at the ridge's ends: vertices of a plane and a node blend there
+  std::map<vertex_descriptor, std::set<int>> classes_around;
+  for(face_descriptor f : p.mesh.faces())
+    for(vertex_descriptor v : CGAL::vertices_around_face(p.mesh.halfedge(f), p.mesh)) classes_around[v].insert(p.brep_class[f]);
+  std::size_t corners = 0;
+  for(const auto& v : classes_around)
+  {
+    const K::Point_3& c = p.mesh.point(v.first);
+    if(!v.second.count(cad::PLANE) || !v.second.count(cad::NODE_BLEND) || std::abs(c.x() - 1.5) > 1e-6 || c.z() > 1.1) continue;
+    ++corners; // the front and back faces' corners below the ridge
+    double nearest = std::numeric_limits<double>::infinity();
+    for(const auto& o : L.offset_nodes) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(PMP::construct_point(o.location, p.mesh), c)));
+    EXPECT_LT(nearest / h, 0.5) << "edge lengths from the corner at " << c;
+  }
+  EXPECT_EQ(corners, 2u);
 }
 
 TEST(PatchLayout, ParallelRayShootingEqualsSequential)

@@ -153,7 +153,7 @@ feature curves:
    at an angle above `node_split_angle`, the offset node is split in two, each the end of
    its edge's offset curve at the first valid value of its distance function, joined by a
    node curve (figure 7, right); unless the two tangency lines meet at a clear corner
-   (at more than 30 degrees, near the first guess), which is then the one offset node of
+   (at more than 15 degrees, near the first guess), which is then the one offset node of
    both curves, as at a corner below that angle.
 4. **Cells**: one face patch per region, bounded by its offset curves; one fillet per
    feature edge, bounded by its two offset curves and two node curves; one node patch per

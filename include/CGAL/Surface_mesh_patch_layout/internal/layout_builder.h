@@ -503,9 +503,11 @@ private:
   // tangency lines of the two edges of the region at the node, when they meet at a clear
   // angle and near the first guess. Such a corner is not split, whatever its angle: the
   // split (paper figure 7) is for edges running on nearly straight, where the corner is
-  // lost in the blur; at the 135 degree corners of a hip roof's faces the rays of a short
-  // ridge would all enter the flat part beside the hips' offset curves, and the ridge
-  // would get no offset curve and no fillet.
+  // lost in the blur (lines crossing at less than 15 degrees). At the 135 degree corners
+  // of a hip roof's faces the rays of a short ridge would all enter the flat part beside
+  // the hips' offset curves, and the ridge would get no offset curve and no fillet; at
+  // the 160 degree corners of a gable's front face the B-rep node blend touches the face
+  // in one point, where the split would give it a side.
   void refine_offset_nodes()
   {
     for(auto& entry : offset_node_of_)
@@ -539,7 +541,7 @@ private:
       if(!tangency_line_near(e1, std::get<1>(sides[0]), n1, o1, d1) ||
          !tangency_line_near(e2, std::get<1>(sides[1]), n2, o2, d2)) continue;
       const double c = dot(d1, d2);
-      if(std::abs(c) > std::cos(30 * M_PI / 180)) continue; // nearly parallel: no clear corner
+      if(std::abs(c) > std::cos(15 * M_PI / 180)) continue; // nearly parallel: no clear corner
       // the closest points of the two lines
       const Vec3 w = o1 - o2;
       const double b = c, dd = dot(d1, w), e = dot(d2, w);
