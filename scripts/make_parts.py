@@ -67,6 +67,18 @@ def slot_part(radius):
     return build
 
 
+def deep_slot_part(radius):
+    """A longer block with a slot 0.7 deep: with r = 0.3 the slot's side walls are plane
+    strips 0.1 tall, two edges at mesh size 0.05."""
+    def build():
+        block = gmsh.model.occ.addBox(0, 0, 0, 5, 3, 1.5)
+        slot = gmsh.model.occ.addBox(1, -1, 0.8, 1.2, 5, 1)
+        cut, _ = gmsh.model.occ.cut([(3, block)], [(3, slot)])
+        gmsh.model.occ.synchronize()
+        fillet_every_edge(cut[0][1], radius)
+    return build
+
+
 def tapered_part(r0, r1):
     """A plate whose every third edge has a fillet of radius varying from r0 to r1."""
     def build():
@@ -161,6 +173,8 @@ PARTS = {
     "steep_hip_roof": (hip_roof_part(3.3, 3.0, 1.0, 45, 0.3), 0.075, {}),
     # the slot's walls: plane strips 0.2 wide (four edges) between two fillets
     "narrow_walls": (slot_part(0.25), 0.05, {}),
+    # plane strips two edges wide: no face of theirs has a blurred curvature below tau
+    "thin_walls": (deep_slot_part(0.3), 0.05, {}),
 }
 
 

@@ -414,6 +414,34 @@ TEST(UnusualInput, TinyEdgeBetweenTwoNodesIsOneNodePatch)
   invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "steep hip roof");
 }
 
+TEST(UnusualInput, PlaneStripsTwoEdgesWideAreFacePatches)
+{
+  // thin_walls' slot side walls are plane strips 0.1 tall (two edges) between a convex
+  // and a concave fillet of radius 0.3: the blurred curvature of every face of theirs is
+  // above tau. Their faces that lie in the plane with all their neighbours (touching one
+  // another only at corners) make their initial regions: one per B-rep plane, in it.
+  const cad::Part p = cad::load("thin_walls");
+  std::vector<std::size_t> initial(p.mesh.number_of_faces());
+  const std::size_t n = PL::detect_initial_regions(p.mesh, boost::make_iterator_property_map(initial.begin(), get(boost::face_index, p.mesh)));
+  EXPECT_EQ(n, p.count(cad::PLANE));
+  std::map<std::size_t, std::set<int>> surfaces_of_region;
+  std::map<int, std::set<std::size_t>> regions_of_plane;
+  for(face_descriptor f : p.mesh.faces())
+  {
+    if(initial[f] == PL::no_region) continue;
+    surfaces_of_region[initial[f]].insert(p.surface[f]);
+    if(p.brep_class[f] == cad::PLANE) regions_of_plane[p.surface[f]].insert(initial[f]);
+  }
+  for(const auto& r : surfaces_of_region) EXPECT_EQ(r.second.size(), 1u) << "initial region " << r.first << " spans B-rep surfaces";
+  EXPECT_EQ(regions_of_plane.size(), p.count(cad::PLANE));
+  for(const auto& plane : regions_of_plane) EXPECT_EQ(plane.second.size(), 1u) << "B-rep plane " << plane.first;
+  // and each plane is a face patch
+  const Result r = run(p.mesh);
+  const Labels l = label(p, r);
+  EXPECT_GE(type_share(p, l), 0.97);
+  expect_planes_matched(p, l);
+}
+
 TEST(UnusualInput, SharpEdgesWithoutFillets)
 {
   const cad::Part p = cad::load("small_sharp_box");

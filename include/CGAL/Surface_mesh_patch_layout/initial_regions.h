@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Step 2 of the pipeline (paper §3.2): the flat initial regions I_i, connected sets of
-// faces with |k_max| < tau, and the default of tau.
+// faces with |k_max| < tau (and the exactly planar faces of plane strips too narrow for
+// that), and the default of tau.
 
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INITIAL_REGIONS_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INITIAL_REGIONS_H
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -52,37 +54,122 @@ inline double otsu_flatness_threshold(const std::vector<Face_k>& curv, const std
   return classes.threshold;
 }
 
+// Faces of a clean mesh whose blurred curvature is not below tau though they lie in a
+// plane with all their neighbours (see exactly_flat_faces()), and for each the other such
+// faces and the flat ones that share a corner with it in its plane.
+struct Exactly_flat
+{
+  std::vector<char> face;                                      // by face index
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> links;  // sorted by the first
+  bool empty() const { return face.empty(); }
+};
+
 // Labels the connected components of the flat faces (|k_max| < tau, adjacent across
-// edges); components of area below `min_area` are noise and get `no_region`.
+// edges); components of area below `min_area` are noise and get `no_region`. Then, if
+// given, the components of the exactly flat faces (joined across edges and corners)
+// that touch no flat face: planes too narrow for any face to have a blurred curvature
+// below tau (a strip two edges wide between two fillets).
 inline std::size_t label_flat_components(const Face_adjacency& adjacency, const std::vector<Face_k>& curv,
                                          const std::vector<float>& area, double tau, double min_area,
-                                         std::vector<std::size_t>& label)
+                                         std::vector<std::size_t>& label, const Exactly_flat& exact = {})
 {
   label.assign(adjacency.size(), no_region);
   std::vector<char> visited(adjacency.size(), 0);
   std::vector<std::size_t> component, stack;
+  auto flat = [&](std::size_t i) { return std::abs(curv[i].k_max) < tau; };
   std::size_t count = 0;
-  for(std::size_t seed = 0; seed < adjacency.size(); ++seed)
-  {
-    if(visited[seed] || !(std::abs(curv[seed].k_max) < tau)) continue;
-    component.clear();
-    stack.assign(1, seed);
-    visited[seed] = 1;
-    double component_area = 0;
-    while(!stack.empty())
+  for(int pass = 0; pass < (exact.empty() ? 1 : 2); ++pass)
+    for(std::size_t seed = 0; seed < adjacency.size(); ++seed)
     {
-      const std::size_t i = stack.back();
-      stack.pop_back();
-      component.push_back(i);
-      component_area += area[i];
-      for(const Face_adjacency::Index j : adjacency[i])
-        if(j != Face_adjacency::none && !visited[j] && std::abs(curv[j].k_max) < tau) { visited[j] = 1; stack.push_back(j); }
+      const auto member = [&](std::size_t i) { return pass == 0 ? flat(i) : bool(exact.face[i]); };
+      if(visited[seed] || !member(seed)) continue;
+      component.clear();
+      stack.assign(1, seed);
+      visited[seed] = 1;
+      double component_area = 0;
+      bool touches_flat = false;
+      auto reach = [&](std::size_t j) {
+        touches_flat = touches_flat || (pass == 1 && flat(j));
+        if(!visited[j] && member(j)) { visited[j] = 1; stack.push_back(j); }
+      };
+      while(!stack.empty())
+      {
+        const std::size_t i = stack.back();
+        stack.pop_back();
+        component.push_back(i);
+        component_area += area[i];
+        for(const Face_adjacency::Index j : adjacency[i]) if(j != Face_adjacency::none) reach(j);
+        if(pass == 1)
+          for(auto l = std::lower_bound(exact.links.begin(), exact.links.end(), std::make_pair(std::uint32_t(i), std::uint32_t(0)));
+              l != exact.links.end() && l->first == i; ++l)
+            reach(l->second);
+      }
+      if(component_area < min_area || touches_flat) continue;
+      for(std::size_t i : component) label[i] = count;
+      ++count;
     }
-    if(component_area < min_area) continue;
-    for(std::size_t i : component) label[i] = count;
-    ++count;
-  }
   return count;
+}
+
+constexpr double exactly_flat_angle = 1e-4; // radians (0.006 degrees): planar to rounding
+
+// The exactly flat faces of Exactly_flat: the faces that lie in a plane with their three
+// neighbours (normals within exactly_flat_angle) but whose curvature is not below tau. A
+// plane strip two edges wide between two fillets has no face whose blurred curvature is
+// below tau, and its exactly flat faces touch one another only at their corners. On a
+// noisy mesh no face is exactly flat.
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
+Exactly_flat exactly_flat_faces(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const Face_adjacency& adjacency,
+                                const std::vector<Face_k>& curv, double tau)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  const Face_geometry<TriangleMesh, VertexPointMap> geometry(tm, vpm);
+  // the normals of the faces not below tau and of their neighbours (most faces of a
+  // part lie inside its planes, below tau, and need none)
+  std::vector<char> needed(adjacency.size(), 0);
+  for(std::size_t i = 0; i < adjacency.size(); ++i)
+    if(!(std::abs(curv[i].k_max) < tau))
+    {
+      needed[i] = 1;
+      for(const Face_adjacency::Index j : adjacency[i]) if(j != Face_adjacency::none) needed[j] = 1;
+    }
+  std::vector<Vec3f> normal(adjacency.size());
+  for(auto f : faces(tm)) if(needed[get(fim, f)]) normal[get(fim, f)] = geometry.normal(f);
+  // float normals resolve the sine of the angle, not its cosine
+  auto coplanar = [&](std::size_t a, std::size_t b) {
+    const Vec3 na = normal[a], nb = normal[b];
+    return dot(na, nb) > 0 && squared_norm(cross(na, nb)) < exactly_flat_angle * exactly_flat_angle;
+  };
+  Exactly_flat out;
+  out.face.assign(adjacency.size(), 0);
+  bool any = false;
+  for(std::size_t i = 0; i < adjacency.size(); ++i)
+  {
+    if(std::abs(curv[i].k_max) < tau) continue;
+    bool all = true;
+    for(const Face_adjacency::Index j : adjacency[i]) all = all && j != Face_adjacency::none && coplanar(i, j);
+    out.face[i] = all;
+    any = any || all;
+  }
+  if(!any) { out.face.clear(); return out; }
+  // the faces around the corners of each exactly flat face (a few along the tangency
+  // lines of the planes and in narrow strips: not a pass over every vertex)
+  for(auto f : faces(tm))
+  {
+    const std::size_t a = get(fim, f);
+    if(!out.face[a]) continue;
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+      for(auto g : faces_around_target(h, tm))
+      {
+        if(g == GT::null_face()) continue;
+        const std::size_t b = get(fim, g);
+        if(b != a && (out.face[b] || std::abs(curv[b].k_max) < tau) && coplanar(a, b))
+          out.links.emplace_back(std::uint32_t(a), std::uint32_t(b));
+      }
+  }
+  std::sort(out.links.begin(), out.links.end());
+  out.links.erase(std::unique(out.links.begin(), out.links.end()), out.links.end());
+  return out;
 }
 
 // What step 2 gives the later steps: the face curvatures and areas it worked on, the
@@ -113,7 +200,9 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   fp.tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold),
                             otsu_flatness_threshold(fp.curvature, fp.area, fp.mean_edge));
   fp.min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * fp.mean_edge * fp.mean_edge);
-  fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label);
+  const Exactly_flat exact = fp.tau > 0 && std::isfinite(fp.tau) ? exactly_flat_faces(tm, vpm, fim, fp.adjacency, fp.curvature, fp.tau)
+                                                                  : Exactly_flat();
+  fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label, exact);
   return fp;
 }
 
@@ -161,6 +250,14 @@ double default_flatness_threshold(const TriangleMesh& tm, const NamedParameters&
 Detects the initial regions `I_i` of the paper's §3.2: the connected components (faces
 adjacent across an edge) of the flat faces, those with `|k_max| < tau`. Components of area
 below `minimum_region_area` are noise, not faces of the part: their faces get `no_region`.
+
+A plane strip about two edges wide between two fillets has no face whose curvature,
+blurred over an edge length, is below `tau`. On a clean mesh its faces that lie in the
+plane with their three neighbours (normals within 0.006 degrees: planar to rounding) are
+flat all the same: their components (joined across edges, and across corners within the
+plane, where such faces of a narrow strip touch) that touch no face below `tau` are
+initial regions too, if not smaller than `minimum_region_area`. On a noisy mesh no face is
+flat in that sense, and only `tau` decides.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`

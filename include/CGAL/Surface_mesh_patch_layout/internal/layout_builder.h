@@ -202,9 +202,12 @@ private:
   void measure_flat_normal_angle()
   {
     std::vector<double> angles;
+    // a sample of some ten thousand faces tells the median
+    const std::size_t stride = std::max<std::size_t>(1, num_faces(tm_) / 10000);
+    std::size_t k = 0;
     for(face_descriptor f : faces(tm_))
     {
-      if(!initial_[get(fim_, f)]) continue;
+      if(k++ % stride != 0 || !initial_[get(fim_, f)]) continue;
       const Vec3 nf = walker_.face_normal(f);
       for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_))
       {
