@@ -19,8 +19,10 @@ import gmsh
 
 
 def fillet_every_edge(volume, radius):
+    """Fillets every edge with `radius`, or with the radii of a list in turn."""
     edges = [tag for _, tag in gmsh.model.getEntities(1)]
-    gmsh.model.occ.fillet([volume], edges, [radius], removeVolume=True)
+    radii = radius if isinstance(radius, list) else [radius]
+    gmsh.model.occ.fillet([volume], edges, [radii[k % len(radii)] for k in range(len(edges))], removeVolume=True)
     gmsh.model.occ.synchronize()
 
 
@@ -175,6 +177,9 @@ PARTS = {
     "narrow_walls": (slot_part(0.25), 0.05, {}),
     # plane strips two edges wide: no face of theirs has a blurred curvature below tau
     "thin_walls": (deep_slot_part(0.3), 0.05, {}),
+    # fillets of three radii: at each corner the faces' corners lie at different places
+    # along a fillet, and the node blend reaches along it to the further one
+    "mixed_radii_box": (box_part(4, 3, 0.8, [0.1, 0.2, 0.15]), 0.05, {}),
 }
 
 

@@ -40,6 +40,7 @@ struct Partition_score
   std::size_t matched = 0;       // matched one to one by a patch with IoU > 0.8
   std::size_t planes = 0, matched_planes = 0; // the same for the planes (class 0) alone
   double mean_distance = 0, p95_distance = 0; // of patch boundaries to B-rep boundaries, in mean edge lengths
+  std::map<int, std::pair<int, double>> best_iou; // per B-rep surface: its class and the IoU of the patch nearest to it
 };
 
 // Segments between faces of different labels (no border edges).
@@ -97,6 +98,13 @@ inline Partition_score score_partition(const Mesh& input, const Mesh& m, const s
   {
     const bool plane = class_of[sa.first] == 0;
     if(plane) ++s.planes;
+    auto& best = s.best_iou[sa.first];
+    best = std::make_pair(class_of[sa.first], 0.);
+    for(const auto& pa : patch_area)
+    {
+      auto it = both.find({sa.first, pa.first});
+      if(it != both.end()) best.second = std::max(best.second, it->second / (sa.second + pa.second - it->second));
+    }
     for(const auto& pa : patch_area)
     {
       auto it = both.find({sa.first, pa.first});

@@ -24,6 +24,7 @@
 #include <array>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <random>
 #include <set>
 #include <vector>
@@ -179,6 +180,31 @@ TEST_P(CellsOnPart, MatchTheBrepSurfacesOneToOne)
 }
 
 INSTANTIATE_TEST_SUITE_P(Parts, CellsOnPart, ::testing::Values(SMPL_CELL_PARTS));
+
+// Where fillets of different radii meet (or one tapers), the corners of a fillet's two
+// faces lie at different places along it and the B-rep node blend reaches along the
+// fillet to the further one; a node curve through the nearer corner cuts the blend
+// short by a third of its area. mixed_radii_box has fillets of radii 0.1, 0.15 and 0.2
+// (2 to 4 edges), small_tapered fillets whose radius grows from 0.12 to 0.35.
+TEST(SplitAlongPatchLayout, NodePatchesWhereFilletsOfDifferentRadiiMeet)
+{
+  struct Bar { const char* part; double mean, min; };
+  for(const Bar& bar : {Bar{"mixed_radii_box", 0.8, 0.7}, Bar{"small_tapered", 0.85, 0.7}})
+  {
+    const cad::Part p = cad::load(bar.part);
+    const Cut_result r = cut(p.mesh);
+    const auto s = score(p, r.mesh, r.source, r.patch, r.type);
+    std::vector<double> node_blends;
+    for(const auto& b : s.best_iou)
+      if(b.second.first == cad::NODE_BLEND) node_blends.push_back(b.second.second);
+      else EXPECT_GT(b.second.second, 0.8) << bar.part << ": surface " << b.first;
+    ASSERT_EQ(node_blends.size(), 8u) << bar.part;
+    EXPECT_GE(std::accumulate(node_blends.begin(), node_blends.end(), 0.) / double(node_blends.size()), bar.mean)
+      << bar.part << ": mean IoU of the node blends";
+    EXPECT_GE(*std::min_element(node_blends.begin(), node_blends.end()), bar.min) << bar.part;
+    EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
+  }
+}
 
 // the noisy box: a lower bar for the type share (the boundaries jitter with the noise),
 // but every surface matched, its small sphere corners too

@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/bent_tangency_line.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/corner_arc.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/lazy_vertex_values.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
@@ -114,6 +115,7 @@ public:
     find_splits();
     refine_offset_nodes();
     merge_coinciding_offset_nodes();
+    place_fillet_ends();
     layout_.curves.clear();
     // offset curves: computed independently per (edge, side), then appended in order
     std::vector<std::pair<std::size_t, std::size_t>> jobs;
@@ -392,8 +394,11 @@ private:
   // the corner), and at most up to as far from the other end. A long window: the line is
   // extrapolated to the corner, where an error in its direction counts several times
   // (on a noisy mesh, the hits scatter by a fifth of an edge). False if there are too few.
+  // On a tapered fillet the line is bent (see bent_tangency_line.h) to be the tangent of
+  // the tangency curve nearest to `near`, when given.
   bool tangency_line_near(std::size_t e, std::size_t side, std::size_t n, Vec3& origin, Vec3& direction,
-                          double from_radii = 1.5, double to_radii = 10) const
+                          double from_radii = 1.5, double to_radii = 10, const Vec3* near = nullptr,
+                          bool* tapered_fillet = nullptr) const
   {
     const auto& edge = graph_.edges[e];
     const std::size_t r = side == 0 ? edge.left_region : edge.right_region;
@@ -401,16 +406,36 @@ private:
     const double L = pl.length();
     if(pl.p.size() < 2 || !(kappa_[e] > 0) || !(L > 0)) return false;
     const double rad = 1 / kappa_[e];
-    const double from = std::min(from_radii * rad, 0.3 * L), to = std::min(to_radii * rad, L - from);
+    double from = std::min(from_radii * rad, 0.3 * L);
+    double to = std::min(to_radii * rad, L - from);
     if(!(to > from)) return false;
     const bool at_start = edge.source_node == n;
-    const double s0 = at_start ? from : L - from, s1 = at_start ? to : L - to;
-    const double r0 = radius_along(e, pl.index_at(s0)), r1 = radius_along(e, pl.index_at(s1));
+    double s0 = at_start ? from : L - from;
+    double s1 = at_start ? to : L - to;
+    const double r0 = radius_along(e, pl.index_at(s0));
+    double r1 = radius_along(e, pl.index_at(s1));
     // A fillet whose radius changes along the window (by more than a quarter; noise
     // changes the estimate by up to a fifth) has a tangency line that bends: CAD kernels
-    // vary the radius smoothly, slowest at the ends. Near the node only, then.
-    if(std::abs(r1 - r0) > 0.25 * std::max(r0, r1) && to_radii > from_radii + tapered_window)
-      return tangency_line_near(e, side, n, origin, direction, from_radii, from_radii + tapered_window);
+    // vary the radius smoothly, slowest at the ends. Near the node only, then; for a
+    // face's corner (`near` given) as near as the blur of the node blend allows, and
+    // bent to the curve there.
+    const bool tapered = std::abs(r1 - r0) > 0.25 * std::max(r0, r1) && to_radii > from_radii + tapered_window;
+    if(tapered_fillet != nullptr) *tapered_fillet = tapered;
+    if(tapered)
+    {
+      if(near != nullptr)
+      {
+        // from half an edge past the start of the flat part (the first guess, the flat
+        // vertex nearest to the node: the blur of the node blend ends there)
+        from = std::min(distance_along_from(e, n, *near) + 0.5 * mean_edge_, 0.3 * L);
+        to = std::min(from + tapered_corner_window * rad, L - from);
+        if(!(to > from)) return false;
+      }
+      else to = std::min(to, from + tapered_window * rad);
+      s0 = at_start ? from : L - from;
+      s1 = at_start ? to : L - to;
+      r1 = radius_along(e, pl.index_at(s1));
+    }
     std::vector<Vec3> hits;
     // a ray per edge length, but at most 48: the error of the fitted direction falls with
     // the square root of their number, and on a fine mesh a ray per edge over 8.5 radii
@@ -434,7 +459,16 @@ private:
     const Vec3 a = pl.at(s0).first;
     const Vec3 spine = normalized(pl.at(s1).first - a);
     const double taper = std::atan(std::abs(r1 - r0) / (to - from));
-    if(std::acos(std::min(1., std::abs(dot(spine, direction)))) < taper + max_tangency_line_tilt * M_PI / 180) return true;
+    if(std::acos(std::min(1., std::abs(dot(spine, direction)))) < taper + max_tangency_line_tilt * M_PI / 180)
+    {
+      if(tapered && near != nullptr)
+      {
+        const Vec3 normal = walker_.face_normal(projection_.project(origin, pl.face[pl.index_at(s0)]).first);
+        const Vec3 across = normalized(cross(normal, direction));
+        if(squared_norm(across) > 0) bend_to_parabola(hits, *near, across, 0.25 * mean_edge_, mean_edge_, origin, direction);
+      }
+      return true;
+    }
     std::vector<std::pair<double, std::size_t>> off(hits.size());
     for(std::size_t k = 0; k < hits.size(); ++k) off[k] = std::make_pair(distance_to_line(hits[k], a, spine), k);
     std::nth_element(off.begin(), off.begin() + off.size() / 2, off.end());
@@ -445,6 +479,7 @@ private:
   }
   static constexpr double max_tangency_line_tilt = 15; // degrees, beyond what a taper explains
   static constexpr double tapered_window = 3;          // fillet radii: the window on a tapered fillet
+  static constexpr double tapered_corner_window = 1.5; // fillet radii: the same for a face's corner
 
   // The fillet radius of edge e near the i-th sample of its feature curve: the inverse
   // of the median |k_max| of the five samples around there.
@@ -510,9 +545,12 @@ private:
   // of a hip roof's faces the rays of a short ridge would all enter the flat part beside
   // the hips' offset curves, and the ridge would get no offset curve and no fillet; at
   // the 160 degree corners of a gable's front face the B-rep node blend touches the face
-  // in one point, where the split would give it a side.
+  // in one point, where the split would give it a side. The directions of the lines, and
+  // whether one is a tapered fillet's, are kept for place_fillet_ends().
   void refine_offset_nodes()
   {
+    tapered_corner_.clear();
+    corner_line_direction_.clear();
     for(auto& entry : offset_node_of_)
     {
       const std::size_t n = entry.first.first, r = entry.first.second;
@@ -541,8 +579,10 @@ private:
       // node blend, which the nearest flat vertex already lies on
       if(interior_angle(n, r, tangent_at_node(e1, n1), tangent_at_node(e2, n2)) > M_PI * 0.9) continue;
       Vec3 o1, d1, o2, d2;
-      if(!tangency_line_near(e1, std::get<1>(sides[0]), n1, o1, d1) ||
-         !tangency_line_near(e2, std::get<1>(sides[1]), n2, o2, d2)) continue;
+      const Vec3 guess = point(layout_.offset_nodes[entry.second].location);
+      bool tapered1 = false, tapered2 = false;
+      if(!tangency_line_near(e1, std::get<1>(sides[0]), n1, o1, d1, 1.5, 10, &guess, &tapered1) ||
+         !tangency_line_near(e2, std::get<1>(sides[1]), n2, o2, d2, 1.5, 10, &guess, &tapered2)) continue;
       const double c = dot(d1, d2);
       if(std::abs(c) > std::cos(15 * M_PI / 180)) continue; // nearly parallel: no clear corner
       // the closest points of the two lines
@@ -557,7 +597,133 @@ private:
       if(region_of(l.first) != r) continue;
       node.location = l;
       split_.erase(entry.first);
+      if(tapered1 || tapered2) tapered_corner_.insert(n);
+      if(n1 == n) corner_line_direction_[std::make_tuple(n, r, e1)] = d1;
+      if(n2 == n) corner_line_direction_[std::make_tuple(n, r, e2)] = d2;
     }
+  }
+
+  // ---- fillet ends at a node blend (§4.3) --------------------------------------------
+  // A node curve is a cross-section of its fillet, through the two offset nodes. When
+  // the fillets of a corner have different radii (or one tapers), the corners of the two
+  // faces of a fillet lie at different places along it. The blend is then bounded by the
+  // cross-section through the one further from the node (so OpenCASCADE builds it, in
+  // the ground truth of the parts), and in the other face the fillet runs on along its
+  // tangency line up to that cross-section. That face's corner is split (as at a corner
+  // above the split angle): the fillet's half lies where its tangency line meets the
+  // cross-section, the other half at the face's corner, or where its own other fillet
+  // ends; the node patch gets a side between them.
+  static constexpr double section_shift = 0.25; // mean edge lengths: smaller is noise
+  static constexpr double max_section_corner_angle = 2 * M_PI / 3;
+  static constexpr double different_radii = 0.25; // relative: the radius estimates scatter by up to a fifth
+  // the edge of region r at node n other than e; none if there is not exactly one
+  std::size_t other_edge(std::size_t n, std::size_t r, std::size_t e) const
+  {
+    std::size_t found = none;
+    for(const auto& b : bounding_edges(n, r))
+      if(b.first != e) { if(found != none) return none; found = b.first; }
+    return found;
+  }
+  // Whether edge e bends outwards at node n (each face's offset node below the other
+  // face's plane), +1, or inwards, -1; 0 if it cannot tell.
+  int bend_at(std::size_t e, std::size_t n) const
+  {
+    const auto& edge = graph_.edges[e];
+    auto a = offset_node_of_.find(std::make_pair(n, edge.left_region)), b = offset_node_of_.find(std::make_pair(n, edge.right_region));
+    if(a == offset_node_of_.end() || b == offset_node_of_.end()) return 0;
+    const Face_location& la = layout_.offset_nodes[a->second].location;
+    const Face_location& lb = layout_.offset_nodes[b->second].location;
+    const double sa = dot(point(lb) - point(la), walker_.face_normal(la.first));
+    const double sb = dot(point(la) - point(lb), walker_.face_normal(lb.first));
+    return sa < 0 && sb < 0 ? 1 : sa > 0 && sb > 0 ? -1 : 0;
+  }
+  // A corner of three faces with fillets all convex (or all concave), each face meeting
+  // node n at a clear angle (not a split): there the corners of fillets of one radius lie
+  // at the same place along them, and a shift is a change of radius. Where a convex
+  // fillet meets concave ones they do not, and the blend is bounded otherwise.
+  bool is_box_corner(std::size_t n) const
+  {
+    if(graph_.nodes[n].regions.size() != 3 || graph_.nodes[n].edges.size() != 3) return false;
+    for(std::size_t r : graph_.nodes[n].regions)
+    {
+      const auto b = bounding_edges(n, r);
+      if(b.size() != 2 || tiny_[b[0].first] || tiny_[b[1].first] || interior_angle(n, r, b[0].first, b[1].first) > max_section_corner_angle) return false;
+    }
+    const int first = bend_at(graph_.nodes[n].edges[0], n);
+    for(std::size_t e : graph_.nodes[n].edges) if(first == 0 || bend_at(e, n) != first) return false;
+    return true;
+  }
+  void place_fillet_ends()
+  {
+    section_end_.clear();
+    // on a noisy mesh the corners scatter by a third of an edge: a shift is not told from noise
+    if(!(flat_normal_angle_ > 0)) return;
+    std::map<std::size_t, std::size_t> uses; // how many (node, region) share an offset node
+    for(const auto& entry : offset_node_of_) ++uses[entry.second];
+    auto plain = [&](std::size_t n, std::size_t r) { // the offset node of n in r, if only its own, one point
+      auto it = offset_node_of_.find(std::make_pair(n, r));
+      if(it == offset_node_of_.end() || uses[it->second] != 1 || is_split(n, r) || corners_.count(std::make_pair(n, r))) return none;
+      return it->second;
+    };
+    for(std::size_t e = 0; e < graph_.edges.size(); ++e)
+    {
+      const auto& edge = graph_.edges[e];
+      if(edge.is_border() || edge.is_closed() || tiny_[e]) continue;
+      for(std::size_t n : {edge.source_node, edge.target_node})
+      {
+        if(!is_box_corner(n)) continue;
+        const std::size_t regions[2] = {edge.left_region, edge.right_region};
+        const std::size_t o[2] = {plain(n, regions[0]), plain(n, regions[1])};
+        if(o[0] == none || o[1] == none || o[0] == o[1]) continue;
+        const Vec3 p[2] = {point(layout_.offset_nodes[o[0]].location), point(layout_.offset_nodes[o[1]].location)};
+        // along the fillet: the feature curve itself bends into the node
+        const Vec3 along = tangent_at_node(e, n);
+        const double t[2] = {dot(p[0], along), dot(p[1], along)};
+        if(std::abs(t[0] - t[1]) < section_shift * mean_edge_) continue;
+        const std::size_t near = t[0] < t[1] ? 0 : 1, r = regions[near];
+        if(bounding_edges(n, r).size() != 2) continue;
+        // The shift must come from the radii: in each face the corner lies a radius of
+        // the face's other fillet along e, so the near face's other fillet is the
+        // narrower, clearly (by more than the estimates scatter), or tapers (its radius
+        // near the corner is not that of the whole edge). Else it is the corners' error
+        // (a third of an edge in a strip of a few edges).
+        if(!tapered_corner_.count(n))
+        {
+          const std::size_t other_near = other_edge(n, r, e), other_far = other_edge(n, regions[1 - near], e);
+          if(other_near == none || other_far == none) continue;
+          const double r_near = 1 / kappa_[other_near], r_far = 1 / kappa_[other_far];
+          if(!(r_far - r_near > different_radii * r_far)) continue;
+        }
+        auto line = corner_line_direction_.find(std::make_tuple(n, r, e));
+        if(line == corner_line_direction_.end()) continue;
+        // along the tangency line from the near corner to the far corner's cross-section
+        Vec3 d = line->second;
+        if(dot(d, along) < 0) d = -d;
+        if(!(dot(d, along) > 0.5)) continue;
+        const Vec3 end = p[near] + d * (dot(p[1 - near] - p[near], along) / dot(d, along));
+        const Face_location l = projection_.project(end, layout_.offset_nodes[o[near]].location.first);
+        if(region_of(l.first) != r || distance(point(l), end) > 0.5 * mean_edge_) continue;
+        section_end_[std::make_tuple(n, r, e)] = l;
+      }
+    }
+    // each face corner with a fillet end moved is split: its other fillet ends at the
+    // corner itself, unless moved too
+    std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> moved;
+    for(const auto& entry : section_end_) moved.push_back(entry.first);
+    for(const auto& key : moved)
+    {
+      const std::size_t n = std::get<0>(key), r = std::get<1>(key);
+      split_.insert(std::make_pair(n, r));
+      for(const auto& b : bounding_edges(n, r))
+        section_end_.emplace(std::make_tuple(n, r, b.first), layout_.offset_nodes[offset_node_of_.at(std::make_pair(n, r))].location);
+    }
+  }
+  // where the offset curve of edge e in region r ends at node n, when placed by
+  // place_fillet_ends(); null if not
+  const Face_location* section_end(std::size_t n, std::size_t r, std::size_t e) const
+  {
+    auto it = section_end_.find(std::make_tuple(n, r, e));
+    return it == section_end_.end() ? nullptr : &it->second;
   }
 
   // ---- reflex corners ----------------------------------------------------------------
@@ -891,6 +1057,18 @@ private:
     return pl;
   }
 
+  // Whether q, where a ray from edge e (curve pl) entered the flat part of region r near
+  // node n, lies nearer to the curve of another edge of r at n than to e's: the ray ran
+  // past the corner of the flat part into the strip of that edge, and q is not on e's
+  // tangency line.
+  bool nearer_to_other_edge(const Vec3& q, const Polyline& pl, std::size_t e, std::size_t n, std::size_t r) const
+  {
+    const double own = pl.distance_to(q);
+    for(const auto& other : bounding_edges(n, r))
+      if(other.first != e && polyline_of(other.first).distance_to(q) < own) return true;
+    return false;
+  }
+
   // A ray from the feature curve at arc length t into the region: where it starts, and
   // its direction (perpendicular to the curve, to its left for side 0).
   std::pair<Face_location, Vec3> ray_start(const Polyline& pl, double t, std::size_t side) const
@@ -1013,6 +1191,7 @@ private:
     const double max_ray = 6. / kappa_[e]; // several fillet radii
     double a = 0, b = L;
     Face_location node_a, node_b;
+    const Face_location *section_a = nullptr, *section_b = nullptr; // ends placed at a split corner
     if(!job.closed)
     {
       job.start = offset_node_at(edge.source_node, r, e);
@@ -1021,8 +1200,10 @@ private:
       job.end_split = is_split(edge.target_node, r);
       if((!job.start_split && job.start == none) || (!job.end_split && job.end == none)) return job;
       if(!job.start_split && !job.end_split && job.start == job.end) return job; // coinciding: not offset
-      if(!job.start_split) { node_a = layout_.offset_nodes[job.start].location; a = pl.closest(point(node_a)); }
-      if(!job.end_split) { node_b = layout_.offset_nodes[job.end].location; b = pl.closest(point(node_b)); }
+      section_a = section_end(edge.source_node, r, e);
+      section_b = section_end(edge.target_node, r, e);
+      if(!job.start_split || section_a) { node_a = section_a ? *section_a : layout_.offset_nodes[job.start].location; a = pl.closest(point(node_a)); }
+      if(!job.end_split || section_b) { node_b = section_b ? *section_b : layout_.offset_nodes[job.end].location; b = pl.closest(point(node_b)); }
       if(!(b > a)) return job;
     }
     const double spacing = std::max(mean_edge_, L / 2000.);
@@ -1043,18 +1224,14 @@ private:
     // the strip of the node's other edge of r (next to a short edge it even passes the
     // offset of that edge): a hit nearer to the other edge's curve than to e's is not e's.
     auto hit_of_other_edge = [&](std::size_t k, std::size_t node) {
-      const Vec3 q = point(shoot_to(starts[k].first, starts[k].second, d[k]));
-      const double own = pl.distance_to(q);
-      for(const auto& other : bounding_edges(node, r))
-        if(other.first != e && polyline_of(other.first).distance_to(q) < own) return true;
-      return false;
+      return nearer_to_other_edge(point(shoot_to(starts[k].first, starts[k].second, d[k])), pl, e, node, r);
     };
     std::size_t first = 0, last = samples - 1;
     if(!job.closed)
     {
-      if(job.start_split) { while(first < samples && (!std::isfinite(d[first]) || hit_of_other_edge(first, edge.source_node))) ++first; }
+      if(job.start_split && !section_a) { while(first < samples && (!std::isfinite(d[first]) || hit_of_other_edge(first, edge.source_node))) ++first; }
       else d[0] = arc(distance(pl.at(a).first, point(node_a)));
-      if(job.end_split) { while(last > first && (!std::isfinite(d[last]) || hit_of_other_edge(last, edge.target_node))) --last; }
+      if(job.end_split && !section_b) { while(last > first && (!std::isfinite(d[last]) || hit_of_other_edge(last, edge.target_node))) --last; }
       else d[samples - 1] = arc(distance(pl.at(b).first, point(node_b)));
       if(first >= last || !std::isfinite(d[first]) || !std::isfinite(d[last])) return job;
     }
@@ -1081,8 +1258,8 @@ private:
     // the offset curve: the rays again, with the smoothed lengths
     for(std::size_t k = 0; k < m; ++k)
     {
-      if(!job.closed && k == 0 && !job.start_split) { job.locations.push_back(node_a); continue; }
-      if(!job.closed && k + 1 == m && !job.end_split) { job.locations.push_back(node_b); continue; }
+      if(!job.closed && k == 0 && (!job.start_split || section_a)) { job.locations.push_back(node_a); continue; }
+      if(!job.closed && k + 1 == m && (!job.end_split || section_b)) { job.locations.push_back(node_b); continue; }
       job.locations.push_back(shoot_to(sv[k].first, sv[k].second, job.distance[k]));
     }
     if(!job.closed) keep_in_order_along(pl, job.locations);
@@ -1333,6 +1510,9 @@ private:
   double mean_edge_ = 0;
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> offset_node_of_; // (node, region)
   std::set<std::pair<std::size_t, std::size_t>> split_;                      // (node, region)
+  std::set<std::size_t> tapered_corner_; // nodes where a tapered fillet makes a face's corner
+  std::map<std::tuple<std::size_t, std::size_t, std::size_t>, Vec3> corner_line_direction_; // (node, region, edge): its tangency line at the corner
+  std::map<std::tuple<std::size_t, std::size_t, std::size_t>, Face_location> section_end_;   // (node, region, edge), see place_fillet_ends()
   std::vector<char> tiny_;                                                    // per edge, see find_tiny_edges()
   double flat_normal_angle_ = 0; // see measure_flat_normal_angle(); 0: the normals are not used
   struct Corner_curve { std::size_t node = none, start = none, end = none; std::vector<Face_location> locations; };
