@@ -121,8 +121,9 @@ feature curves:
    curvature rounds off, the offset node moves to the corner itself: where the tangency
    lines of the two fillets meet, each a line fitted to the points where rays from its
    feature curve enter the flat part between 1.5 and 10 fillet radii from the node
-   (between 1.5 and 4.5 where the radius changes by more than a quarter over that
-   window: the tangency line of a fillet of variable radius bends; and the parallel to
+   (where the radius changes by more than a quarter over that window, over 1.5 radii
+   from half an edge past the first guess, and bent to the tangent of a parabola fitted
+   there: the tangency line of a fillet of variable radius bends; and the parallel to
    the feature curve through the median of those points where the fitted line crosses
    the curve by more than 15 degrees beyond what the change of radius explains: an edge
    as short as its radius, whose points all lie near the blends at its ends). Offset nodes of one region that then lie
@@ -154,7 +155,12 @@ feature curves:
    its edge's offset curve at the first valid value of its distance function, joined by a
    node curve (figure 7, right); unless the two tangency lines meet at a clear corner
    (at more than 15 degrees, near the first guess), which is then the one offset node of
-   both curves, as at a corner below that angle.
+   both curves, as at a corner below that angle. Where fillets of clearly different radii
+   meet at a corner of three faces (all convex or all concave), or one of them tapers,
+   the two offset nodes of a fillet lie at different places along it; on a clean mesh,
+   its node curve is then its cross-section through the one further from the node, and
+   in the other face its offset curve runs on to that section: that face's offset node
+   is split, its halves joined by a node curve, as the CAD kernel's blend is bounded.
 4. **Cells**: one face patch per region, bounded by its offset curves; one fillet per
    feature edge, bounded by its two offset curves and two node curves; one node patch per
    node, bounded by its node curves. Where the offset nodes of the two ends of an edge
