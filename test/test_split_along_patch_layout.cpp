@@ -189,7 +189,9 @@ INSTANTIATE_TEST_SUITE_P(Parts, CellsOnPart, ::testing::Values(SMPL_CELL_PARTS))
 TEST(SplitAlongPatchLayout, NodePatchesWhereFilletsOfDifferentRadiiMeet)
 {
   struct Bar { const char* part; double mean, min; };
-  for(const Bar& bar : {Bar{"mixed_radii_box", 0.8, 0.7}, Bar{"small_tapered", 0.85, 0.7}})
+  // node blends' mean / least IoU now: 0.862 / 0.740 and 0.863 / 0.705; with node curves
+  // through the nearer corners: 0.683 / 0.534 and 0.848 / 0.693
+  for(const Bar& bar : {Bar{"mixed_radii_box", 0.85, 0.7}, Bar{"small_tapered", 0.85, 0.7}})
   {
     const cad::Part p = cad::load(bar.part);
     const Cut_result r = cut(p.mesh);

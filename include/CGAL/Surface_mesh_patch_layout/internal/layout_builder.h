@@ -615,7 +615,9 @@ private:
   // ends; the node patch gets a side between them.
   static constexpr double section_shift = 0.25; // mean edge lengths: smaller is noise
   static constexpr double max_section_corner_angle = 2 * M_PI / 3;
-  static constexpr double different_radii = 0.25; // relative: the radius estimates scatter by up to a fifth
+  // relative: an edge's radius, from its mean curvature, is within 6 % (mixed_radii_box:
+  // 0.105, 0.150, 0.200 for 0.1, 0.15, 0.2)
+  static constexpr double different_radii = 0.15;
   // the edge of region r at node n other than e; none if there is not exactly one
   std::size_t other_edge(std::size_t n, std::size_t r, std::size_t e) const
   {
@@ -684,9 +686,9 @@ private:
         if(bounding_edges(n, r).size() != 2) continue;
         // The shift must come from the radii: in each face the corner lies a radius of
         // the face's other fillet along e, so the near face's other fillet is the
-        // narrower, clearly (by more than the estimates scatter), or tapers (its radius
-        // near the corner is not that of the whole edge). Else it is the corners' error
-        // (a third of an edge in a strip of a few edges).
+        // narrower, clearly (by more than the estimates scatter), or a fillet there
+        // tapers (its radius near the corner is not that of the whole edge). Else it is
+        // the corners' error (a third of an edge in a strip of a few edges).
         if(!tapered_corner_.count(n))
         {
           const std::size_t other_near = other_edge(n, r, e), other_far = other_edge(n, regions[1 - near], e);
