@@ -11,6 +11,7 @@
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_BENT_TANGENCY_LINE_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_BENT_TANGENCY_LINE_H
 
+#include <CGAL/Surface_mesh_patch_layout/internal/inliers.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <algorithm>
@@ -86,17 +87,7 @@ inline void bend_to_parabola(const std::vector<Vec3>& points, const Vec3& near, 
       const double x = t[i] / scale;
       residual[i] = std::abs(coef[0] + coef[1] * x + coef[2] * x * x - u[i]);
     }
-    std::vector<double> sorted = residual;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    const double limit = std::max(tolerance, 3 * sorted[sorted.size() / 2]);
-    bool changed = false;
-    for(std::size_t i = 0; i < points.size(); ++i)
-    {
-      const char in = residual[i] <= limit;
-      changed = changed || in != used[i];
-      used[i] = in;
-    }
-    if(!changed) break;
+    if(!mark_inliers(residual, tolerance, used)) break;
   }
   const double x = dot(near - origin, direction) / scale;
   const double value = coef[0] + coef[1] * x + coef[2] * x * x, slope = (coef[1] + 2 * coef[2] * x) / scale;

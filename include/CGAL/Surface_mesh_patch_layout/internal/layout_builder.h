@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/bent_tangency_line.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/corner_arc.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/inliers.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/lazy_vertex_values.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
@@ -520,17 +521,7 @@ private:
         const Vec3 u = points[i] - c;
         residual[i] = std::sqrt(std::max(0., squared_norm(u) - dot(u, d) * dot(u, d)));
       }
-      std::vector<double> sorted = residual;
-      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-      const double keep = std::max(mean_edge_, 3 * sorted[sorted.size() / 2]);
-      bool changed = false;
-      for(std::size_t i = 0; i < points.size(); ++i)
-      {
-        const char in = residual[i] <= keep;
-        changed = changed || in != inlier[i];
-        inlier[i] = in;
-      }
-      if(!changed) break;
+      if(!mark_inliers(residual, mean_edge_, inlier)) break;
     }
     return std::count(inlier.begin(), inlier.end(), char(1)) >= 3;
   }
