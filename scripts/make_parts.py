@@ -59,11 +59,12 @@ def gable_part(radius, ridge_height=1.25):
     return build
 
 
-def slot_part(radius):
+def slot_part(radius, block=(3, 1.6, 1.4), slot=(0.9, 0.7, 1)):
+    """A block (dx, dy, dz) with a slot across it: (x, z, width) of its open box."""
     def build():
-        block = gmsh.model.occ.addBox(0, 0, 0, 3, 1.6, 1.4)
-        slot = gmsh.model.occ.addBox(0.9, -1, 0.7, 1, 3.6, 1)
-        cut, _ = gmsh.model.occ.cut([(3, block)], [(3, slot)])
+        b = gmsh.model.occ.addBox(0, 0, 0, *block)
+        s = gmsh.model.occ.addBox(slot[0], -1, slot[1], slot[2], block[1] + 2, 1)
+        cut, _ = gmsh.model.occ.cut([(3, b)], [(3, s)])
         gmsh.model.occ.synchronize()
         fillet_every_edge(cut[0][1], radius)
     return build
@@ -72,13 +73,7 @@ def slot_part(radius):
 def deep_slot_part(radius):
     """A longer block with a slot 0.7 deep: with r = 0.3 the slot's side walls are plane
     strips 0.1 tall, two edges at mesh size 0.05."""
-    def build():
-        block = gmsh.model.occ.addBox(0, 0, 0, 5, 3, 1.5)
-        slot = gmsh.model.occ.addBox(1, -1, 0.8, 1.2, 5, 1)
-        cut, _ = gmsh.model.occ.cut([(3, block)], [(3, slot)])
-        gmsh.model.occ.synchronize()
-        fillet_every_edge(cut[0][1], radius)
-    return build
+    return slot_part(radius, block=(5, 3, 1.5), slot=(1, 0.8, 1.2))
 
 
 def tapered_part(r0, r1):
