@@ -3,7 +3,10 @@
 //
 // Quality against B-rep ground truth, one row per part and method:
 //
-//   score_parts FOLDER [--no-peers]   (parts NAME.off with NAME.gt, as made by scripts/make_parts.py)
+//   score_parts FOLDER [--no-peers] [--details]   (parts NAME.off with NAME.gt, as made by scripts/make_parts.py)
+//
+// --details: after each part's row of ours, one line per B-rep surface not matched (best IoU
+// at most 0.8): its id, class, best IoU and centroid, to find it in a picture.
 //
 // Methods: our patch layout (defaults, mesh cut along the layout), and the CGAL peers
 // scored the same way as patch partitions: VSA with as many proxies as the part has B-rep
@@ -23,6 +26,8 @@
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -77,7 +82,29 @@ void print_row(const std::string& name, const char* method, const Part& p, const
               s.mean_distance, s.p95_distance, seconds);
 }
 
-void score_ours(const std::string& name, const Part& p)
+void print_unmatched(const Part& p, const scoring::Partition_score& s)
+{
+  std::map<int, std::array<double, 4>> centroid; // surface -> area-weighted sum of face centroids, area
+  for(face_descriptor f : p.mesh.faces())
+  {
+    const auto h = p.mesh.halfedge(f);
+    const auto a = p.mesh.point(p.mesh.source(h)), b = p.mesh.point(p.mesh.target(h)),
+               c = p.mesh.point(p.mesh.target(p.mesh.next(h)));
+    const double area = std::sqrt(CGAL::to_double(CGAL::squared_area(a, b, c)));
+    auto& sum = centroid[p.surface[std::size_t(f)]];
+    const auto m = CGAL::centroid(a, b, c);
+    sum[0] += area * m.x(); sum[1] += area * m.y(); sum[2] += area * m.z(); sum[3] += area;
+  }
+  for(const auto& entry : s.best_iou)
+  {
+    if(entry.second.second > 0.8) continue;
+    const auto& sum = centroid[entry.first];
+    std::printf("    surface %d class %d best IoU %.3f at (%.3f, %.3f, %.3f)\n", entry.first, entry.second.first,
+                entry.second.second, sum[0] / sum[3], sum[1] / sum[3], sum[2] / sum[3]);
+  }
+}
+
+void score_ours(const std::string& name, const Part& p, bool details)
 {
   Mesh m = p.mesh;
   const auto start = std::chrono::steady_clock::now();
@@ -97,6 +124,7 @@ void score_ours(const std::string& name, const Part& p)
   for(face_descriptor f : m.faces()) { patch_of.push_back(patch[f]); source_of.push_back(source[f]); type_of.push_back(int(type[f])); }
   const auto s = scoring::score_partition(p.mesh, m, source_of, p.surface, p.cls, patch_of, &type_of);
   print_row(name, "patch layout", p, std::to_string(cells[0]) + "/" + std::to_string(cells[1]) + "/" + std::to_string(cells[2]), s, seconds);
+  if(details) print_unmatched(p, s);
 }
 
 void score_peer(const std::string& name, const char* method, const Part& p, const std::vector<std::size_t>& label, double seconds)
@@ -112,12 +140,18 @@ void score_peer(const std::string& name, const char* method, const Part& p, cons
 
 int main(int argc, char** argv)
 {
-  if(argc < 2 || argc > 3 || (argc == 3 && std::strcmp(argv[2], "--no-peers") != 0))
+  bool peers = true, details = false;
+  for(int i = 2; i < argc; ++i)
   {
-    std::cerr << "usage: score_parts FOLDER [--no-peers]\n";
+    if(std::strcmp(argv[i], "--no-peers") == 0) peers = false;
+    else if(std::strcmp(argv[i], "--details") == 0) details = true;
+    else argc = 0;
+  }
+  if(argc < 2)
+  {
+    std::cerr << "usage: score_parts FOLDER [--no-peers] [--details]\n";
     return 2;
   }
-  const bool peers = argc == 2;
   std::vector<std::string> names;
   for(const auto& entry : std::filesystem::directory_iterator(argv[1]))
     if(entry.path().extension() == ".off" && std::filesystem::exists(std::filesystem::path(entry.path()).replace_extension(".gt")))
@@ -130,7 +164,7 @@ int main(int argc, char** argv)
   {
     Part p;
     if(!load(std::string(argv[1]) + "/" + n, p)) { std::printf("| %s | cannot read the part or its ground truth |\n", n.c_str()); status = 1; continue; }
-    try { score_ours(n, p); }
+    try { score_ours(n, p, details); }
     catch(const std::exception& e) { std::printf("| %s | patch layout | error: %s |\n", n.c_str(), e.what()); status = 1; }
     if(!peers) continue;
     auto start = std::chrono::steady_clock::now();
