@@ -175,6 +175,9 @@ PARTS = {
     # fillets of three radii: at each corner the faces' corners lie at different places
     # along a fillet, and the node blend reaches along it to the further one
     "mixed_radii_box": (box_part(4, 3, 0.8, [0.1, 0.2, 0.15]), 0.05, {}),
+    # noise of 8 % of an edge on fillets four edges wide: the curvature of single vertices
+    # in a node blend dips below the flat threshold
+    "small_slot_noisy": (slot_part(0.2), 0.05, {"noise": 0.004}),
 }
 
 

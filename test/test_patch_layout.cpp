@@ -279,6 +279,52 @@ TEST(PatchLayout, OffsetNodesAtTheFaceCornersOfTaperedFillets)
   EXPECT_LT(*std::max_element(d.begin(), d.end()), 0.5) << "edge lengths from the nearest B-rep face corner";
 }
 
+TEST(PatchLayout, OffsetNodesAtTheFaceCornersOfANoisyPart)
+{
+  // small_slot_noisy: vertex noise of 8 % of an edge, fillets of radius 0.2 (four edges).
+  // The curvature of a single vertex inside a node blend can dip below the flat
+  // threshold there; taken for the face's corner, it put the offset node five edges from
+  // it, on the wrong side of the node, and the node patch lost half its area to the
+  // fillets. Every offset node (not a half of a split) must lie near a corner of the
+  // B-rep plane its region is: a vertex of that plane and of a node blend.
+  const cad::Part p = cad::load("small_slot_noisy");
+  std::vector<std::size_t> region(p.mesh.number_of_faces());
+  const auto region_map = boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh));
+  const Graph graph = PL::compute_feature_graph(p.mesh, region_map);
+  const Layout L = PL::compute_patch_layout(p.mesh, graph, CGAL::parameters::face_region_map(region_map));
+  const double h = mean_edge_length(p.mesh);
+  // the B-rep plane of each region: the surface of most of its faces
+  std::map<std::size_t, std::map<int, std::size_t>> votes;
+  for(face_descriptor f : p.mesh.faces()) ++votes[region[f]][p.surface[f]];
+  std::map<std::size_t, int> plane_of;
+  for(const auto& v : votes)
+    plane_of[v.first] = std::max_element(v.second.begin(), v.second.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+  std::map<vertex_descriptor, std::set<int>> planes_at;
+  std::set<vertex_descriptor> on_node_blend;
+  for(face_descriptor f : p.mesh.faces())
+    for(vertex_descriptor v : CGAL::vertices_around_face(p.mesh.halfedge(f), p.mesh))
+    {
+      if(p.brep_class[f] == cad::PLANE) planes_at[v].insert(p.surface[f]);
+      if(p.brep_class[f] == cad::NODE_BLEND) on_node_blend.insert(v);
+    }
+  std::size_t checked = 0;
+  double worst = 0;
+  for(const auto& o : L.offset_nodes)
+  {
+    if(o.edge != Layout::none) continue;
+    const K::Point_3 q = PMP::construct_point(o.location, p.mesh);
+    double nearest = std::numeric_limits<double>::infinity();
+    for(const auto& v : planes_at)
+      if(v.second.count(plane_of[o.region]) && on_node_blend.count(v.first))
+        nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(q, p.mesh.point(v.first))));
+    worst = std::max(worst, nearest / h);
+    ++checked;
+  }
+  EXPECT_GE(checked, 40u); // 16 nodes of three regions, some merged
+  // now 0.94; 4.1 when any vertex below the threshold counted as flat
+  EXPECT_LT(worst, 1.5) << "edge lengths from the nearest corner of the region's B-rep plane";
+}
+
 TEST(PatchLayout, ShallowRidgeOffsetCurvesOnItsTangencyLines)
 {
   // small_gable's ridge fillet joins two roof planes 19 degrees apart: it is 0.066 wide,

@@ -272,7 +272,12 @@ private:
     return std::isfinite(k) ? 0.5 * k : 0.;
   }
 
-  // whether vertex v is in the flat part of region r (threshold `flat`)
+  // Whether vertex v is in the flat part of region r (threshold `flat`): on an initial
+  // face of r, or below the threshold together with a neighbour. On a noisy mesh the
+  // curvature of a single vertex in a blend dips below half the blend's (sb_noisy's node
+  // blends: 1.4 among neighbours of 2.5 to 4), and the offset node would be taken
+  // there, five edges from the face's corner; the flat part's vertices have flat ones
+  // beside them.
   bool flat_vertex(vertex_descriptor v, std::size_t r, double flat) const
   {
     bool in_region = false, initial = false;
@@ -282,7 +287,12 @@ private:
       in_region = true;
       initial = initial || initial_[get(fim_, f)];
     }
-    return in_region && (initial || vertex_k(v) < flat);
+    if(!in_region) return false;
+    if(initial) return true;
+    if(!(vertex_k(v) < flat)) return false;
+    for(halfedge_descriptor h : halfedges_around_target(halfedge(v, tm_), tm_))
+      if(vertex_k(source(h, tm_)) < flat) return true;
+    return false;
   }
 
   Face_location location_of_vertex_in_region(vertex_descriptor v, std::size_t r) const
@@ -568,7 +578,7 @@ private:
       if(e1 == e2) continue;
       // only at a convex corner: at a reflex one the flat part ends in an arc around the
       // node blend, which the nearest flat vertex already lies on
-      if(interior_angle(n, r, tangent_at_node(e1, n1), tangent_at_node(e2, n2)) > M_PI * 0.9) continue;
+      if(interior_angle(n, r, e1, n1, e2, n2) > M_PI * 0.9) continue;
       Vec3 o1, d1, o2, d2;
       const Vec3 guess = point(layout_.offset_nodes[entry.second].location);
       bool tapered1 = false, tapered2 = false;
@@ -928,28 +938,48 @@ private:
 
   // The angle of region r at node n between its edges e1 and e2, measured inside the
   // region (0 to 2 pi): about 90 degrees at the corner of a box face, 180 where the edges
-  // run straight on, 270 at the inner corner of an L- or U-shaped face.
+  // run straight on, 270 at the inner corner of an L- or U-shaped face. Past a tiny edge
+  // (see refine_offset_nodes()) an edge leaves another node: e1 leaves n1, e2 leaves n2.
   double interior_angle(std::size_t n, std::size_t r, std::size_t e1, std::size_t e2) const
   {
-    return interior_angle(n, r, tangent_at_node(e1, n), tangent_at_node(e2, n));
+    return interior_angle(n, r, e1, n, e2, n);
   }
-  // the same between the directions t1 and t2 of two edges leaving the node
-  double interior_angle(std::size_t n, std::size_t r, const Vec3& t1, const Vec3& t2) const
+  double interior_angle(std::size_t n, std::size_t r, std::size_t e1, std::size_t n1, std::size_t e2, std::size_t n2) const
   {
+    const Vec3 t1 = tangent_at_node(e1, n1), t2 = tangent_at_node(e2, n2);
     const double unsigned_angle = std::acos(std::max(-1., std::min(1., dot(t1, t2))));
     auto it = offset_node_of_.find(std::make_pair(n, r));
     if(it == offset_node_of_.end()) return unsigned_angle;
     const Face_location& o = layout_.offset_nodes[it->second].location;
     const Vec3 normal = walker_.face_normal(o.first);
-    const Vec3 inside = tangential(point(o) - point(graph_.nodes[n].vertex), normal); // towards the region
-    if(squared_norm(inside) == 0) return unsigned_angle;
     auto ccw = [&](const Vec3& a, const Vec3& b) { // from a to b around the normal, in [0, 2 pi)
       const Vec3 pa = normalized(tangential(a, normal)), pb = normalized(tangential(b, normal));
       const double x = std::atan2(dot(cross(pa, pb), normal), dot(pa, pb));
       return x < 0 ? x + 2 * M_PI : x;
     };
     const double sector = ccw(t1, t2);
+    // Which of the two sectors is r's: the edges know their sides. Going around the node
+    // counterclockwise (seen from outside) r lies after e1 and before e2, or after e2 and
+    // before e1. (The offset node's side of the node is no guide: on a noisy mesh it can
+    // be a flat vertex inside the node blend, off to the other side.)
+    const int left1 = region_on_left(e1, n1, r), left2 = region_on_left(e2, n2, r);
+    if(left1 == 1 && left2 == 0) return sector;
+    if(left1 == 0 && left2 == 1) return 2 * M_PI - sector;
+    // a loop edge, or the region on both sides: the side the offset node lies on
+    const Vec3 inside = tangential(point(o) - point(graph_.nodes[n].vertex), normal); // towards the region
+    if(squared_norm(inside) == 0) return unsigned_angle;
     return ccw(t1, inside) < sector ? sector : 2 * M_PI - sector;
+  }
+  // 1 if region r lies on the left of edge e as it leaves node n (seen from outside, the
+  // side counterclockwise from it), 0 on its right, -1 if that is not clear
+  int region_on_left(std::size_t e, std::size_t n, std::size_t r) const
+  {
+    const auto& edge = graph_.edges[e];
+    if(edge.is_closed() || edge.source_node == edge.target_node || edge.left_region == edge.right_region) return -1;
+    const bool leaves_forward = edge.source_node == n;
+    if(edge.left_region == r) return leaves_forward ? 1 : 0;
+    if(edge.right_region == r) return leaves_forward ? 0 : 1;
+    return -1;
   }
 
   void find_splits()
