@@ -5,8 +5,9 @@
 //
 //   score_parts FOLDER [--no-peers] [--details]   (parts NAME.off with NAME.gt, as made by scripts/make_parts.py)
 //
-// --details: after each part's row of ours, one line per B-rep surface not matched (best IoU
-// at most 0.8): its id, class, best IoU and centroid, to find it in a picture.
+// --details: after each part's row of ours, the mean best IoU of the B-rep surfaces of each
+// class, and one line per surface not matched (best IoU at most 0.8): its id, class, best
+// IoU and centroid, to find it in a picture.
 //
 // Methods: our patch layout (defaults, mesh cut along the layout), and the CGAL peers
 // scored the same way as patch partitions: VSA with as many proxies as the part has B-rep
@@ -95,6 +96,12 @@ void print_unmatched(const Part& p, const scoring::Partition_score& s)
     const auto m = CGAL::centroid(a, b, c);
     sum[0] += area * m.x(); sum[1] += area * m.y(); sum[2] += area * m.z(); sum[3] += area;
   }
+  double sum[3] = {0, 0, 0};
+  int count[3] = {0, 0, 0};
+  for(const auto& entry : s.best_iou)
+    if(entry.second.first >= 0 && entry.second.first < 3) { sum[entry.second.first] += entry.second.second; ++count[entry.second.first]; }
+  std::printf("    mean best IoU: planes %.3f, fillets %.3f, node blends %.3f\n", count[0] ? sum[0] / count[0] : 0.,
+              count[1] ? sum[1] / count[1] : 0., count[2] ? sum[2] / count[2] : 0.);
   for(const auto& entry : s.best_iou)
   {
     if(entry.second.second > 0.8) continue;
