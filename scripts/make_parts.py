@@ -178,6 +178,9 @@ PARTS = {
     # noise of 8 % of an edge on fillets four edges wide: the curvature of single vertices
     # in a node blend dips below the flat threshold
     "small_slot_noisy": (slot_part(0.2), 0.05, {"noise": 0.004}),
+    # noise of 9 % of an edge on fillets seven edges wide: the largest curvature along a
+    # ray lies above the ridge by the noise
+    "fine_noisy_box": (box_part(2.4, 1.8, 1.2, 0.3), 0.04, {"noise": 0.0035}),
 }
 
 

@@ -325,6 +325,40 @@ TEST(PatchLayout, OffsetNodesAtTheFaceCornersOfANoisyPart)
   EXPECT_LT(worst, 1.5) << "edge lengths from the nearest corner of the region's B-rep plane";
 }
 
+TEST(PatchLayout, OffsetCurvesOfANoisyPartNotBiasedIntoTheFillets)
+{
+  // fine_noisy_box: fillets of radius 0.3 (seven edges), vertex noise of 9 % of an edge.
+  // A ray ends where the curvature falls below half the height of the step; the largest
+  // value along the ray lies above the ridge by the noise, and taken for the height it
+  // put the offset curves 0.13 edges into the fillets on average (the node patches
+  // shrink with them). Measured in the middle three fifths of each offset curve, away
+  // from the node blends: the signed distance to the tangency line of the B-rep, positive
+  // in the fillet.
+  const cad::Part p = cad::load("fine_noisy_box");
+  const Layout L = run(p.mesh).layout;
+  const double h = mean_edge_length(p.mesh);
+  std::vector<K::Segment_3> tangency_lines;
+  for(const auto& s : boundaries(p, cad::PLANE, {cad::FILLET})) tangency_lines.insert(tangency_lines.end(), s.second.begin(), s.second.end());
+  double sum = 0;
+  std::size_t n = 0;
+  for(const auto& c : L.curves)
+  {
+    if(c.type != PL::Layout_curve_type::OFFSET) continue;
+    const std::size_t m = c.locations.size();
+    for(std::size_t i = m / 5; i < m - m / 5; ++i)
+    {
+      const int cls = p.brep_class[c.locations[i].first];
+      if(cls != cad::PLANE && cls != cad::FILLET) continue;
+      const double d = distance_to(PMP::construct_point(c.locations[i], p.mesh), tangency_lines) / h;
+      sum += cls == cad::FILLET ? d : -d;
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 300u);
+  // now 0.066; 0.132 with the largest value along the ray for the height
+  EXPECT_LT(std::abs(sum / double(n)), 0.1) << "mean signed distance in edge lengths, positive in the fillets";
+}
+
 TEST(PatchLayout, ShallowRidgeOffsetCurvesOnItsTangencyLines)
 {
   // small_gable's ridge fillet joins two roof planes 19 degrees apart: it is 0.066 wide,

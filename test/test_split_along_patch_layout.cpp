@@ -208,17 +208,22 @@ TEST(SplitAlongPatchLayout, NodePatchesWhereFilletsOfDifferentRadiiMeet)
   }
 }
 
-// the noisy box: a lower bar for the type share (the boundaries jitter with the noise),
-// but every surface matched, its small sphere corners too
+// the noisy boxes (noise of 8 and 9 % of an edge, fillets four and seven edges wide): a
+// lower bar for the type share (the boundaries jitter with the noise), but every surface
+// matched, their small sphere corners too
 TEST(SplitAlongPatchLayout, NoisyBoxTypeShareAndMatches)
 {
-  const cad::Part p = cad::load("small_box_noisy");
-  const Cut_result r = cut(p.mesh);
-  const auto s = score(p, r.mesh, r.source, r.patch, r.type);
-  EXPECT_GE(s.type_share, 0.95);
-  EXPECT_EQ(s.matched, s.surfaces);
-  EXPECT_TRUE(cells_connected(r.mesh, r.patch));
-  EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
+  for(const char* name : {"small_box_noisy", "fine_noisy_box"})
+  {
+    SCOPED_TRACE(name);
+    const cad::Part p = cad::load(name);
+    const Cut_result r = cut(p.mesh);
+    const auto s = score(p, r.mesh, r.source, r.patch, r.type);
+    EXPECT_GE(s.type_share, 0.95);
+    EXPECT_EQ(s.matched, s.surfaces);
+    EXPECT_TRUE(cells_connected(r.mesh, r.patch));
+    EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
+  }
 }
 
 TEST(LabelFaces, EveryInputFaceInOneCellWithoutChangingTheMesh)

@@ -116,8 +116,9 @@ feature curves:
    flat part is where the curvature `|k_max|` has fallen below half of that of the blends
    there (the node blend at the node, the fillets of the edges bounding the region, the
    smallest of them): this is where the blurred curvature step of a tangency crosses half
-   its height, i.e. the tangency line itself. The region's initial faces `I_i` count as
-   flat in any case. At a convex corner of the region's flat part, which the blurred
+   its height, i.e. the tangency line itself (a vertex below it counts only with a
+   neighbour below it: on a noisy mesh single vertices inside a blend dip below). The
+   region's initial faces `I_i` count as flat in any case. At a convex corner of the region's flat part, which the blurred
    curvature rounds off, the offset node moves to the corner itself: where the tangency
    lines of the two fillets meet, each a line fitted to the points where rays from its
    feature curve enter the flat part between 1.5 and 10 fillet radii from the node
@@ -136,7 +137,10 @@ feature curves:
    the foot points of its two offset nodes; from each sample a straightest geodesic is shot
    perpendicular to the curve into the region until it enters the flat part (where
    `|k_max|` falls below half of its largest value along the ray, or an initial face;
-   this adapts to fillets of variable radius; on a clean mesh, whose flat faces are
+   this adapts to fillets of variable radius; on a noisy mesh, whose largest value lies
+   above the ridge by the noise, half of the ridge's curvature where the ray starts, the
+   median of five samples of the feature curve there, except within two radii of a node;
+   on a clean mesh, whose flat faces are
    exactly flat, a ray that gets there within two edge lengths stops at the first face
    whose normal is within half a degree of the plane's, if that comes first: a blend
    narrower than the blur of the curvature, a shallow ridge, has its half height

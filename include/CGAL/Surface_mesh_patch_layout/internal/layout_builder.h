@@ -456,7 +456,7 @@ private:
     {
       const double s = from + (to - from) * double(k) / double(samples - 1);
       const auto start = ray_start(pl, at_start ? s : L - s, side);
-      const double d = shoot(start.first, start.second, r, 6 * rad);
+      const double d = shoot(start.first, start.second, r, 6 * rad, ridge_k(e, pl, at_start ? s : L - s));
       if(std::isfinite(d)) hits.push_back(point(shoot_to(start.first, start.second, d)));
     }
     if(!fit_line(hits, origin, direction)) return false;
@@ -501,6 +501,23 @@ private:
     for(std::size_t j = i >= 2 ? i - 2 : 0; j <= i + 2 && j < locations.size(); ++j) k.push_back(k_at(locations[j]));
     std::nth_element(k.begin(), k.begin() + k.size() / 2, k.end());
     return k[k.size() / 2] > 0 ? 1 / k[k.size() / 2] : 0.;
+  }
+
+  // On a noisy mesh, the curvature of the ridge of edge e's blend at arc length s of its
+  // feature curve pl: the median of the five samples around there (see radius_along()).
+  // NaN on a clean mesh, where the largest value along a ray is the ridge's (see
+  // shoot()), and within two radii of a node: the ridge runs into the node blend there,
+  // whose curvature is not the fillet's (lower in the saddle where a convex and a concave
+  // fillet meet).
+  template <class Curve>
+  double ridge_k(std::size_t e, const Curve& pl, double s) const
+  {
+    const double none_found = std::numeric_limits<double>::quiet_NaN();
+    if(flat_normal_angle_ > 0) return none_found;
+    const double rad = radius_along(e, pl.index_at(s));
+    if(!(rad > 0)) return none_found;
+    if(!graph_.edges[e].is_closed() && std::min(s, pl.length() - s) < 2 * rad) return none_found;
+    return 1 / rad;
   }
 
   // The line through the points, robust to a few far off: a ray near the other end of
@@ -765,7 +782,7 @@ private:
     {
       const double s = until * double(k) / double(samples);
       const auto start = ray_start(pl, at_start ? s : L - s, side);
-      const double d = shoot(start.first, start.second, r, 6 / kappa_[e]);
+      const double d = shoot(start.first, start.second, r, 6 / kappa_[e], ridge_k(e, pl, at_start ? s : L - s));
       if(std::isfinite(d)) hits.push_back(point(shoot_to(start.first, start.second, d)));
     }
     return hits;
@@ -1112,12 +1129,18 @@ private:
   }
 
   // The length of the ray until it enters the flat part of region r: where |k_max| falls
-  // below half of its largest value on the way (the ray starts on the ridge of the
-  // blend, so this is the half height of its blurred curvature step: the tangency line,
-  // for a blend of any radius, variable or not), or into an initial face. NaN if it
-  // leaves the region first or never gets there.
-  double shoot(const Face_location& start, const Vec3& dir, std::size_t r, double max_length) const
+  // below half of the height of the step (the ray starts on the ridge of the blend, so
+  // this is the half height of its blurred curvature step: the tangency line, for a
+  // blend of any radius, variable or not), or into an initial face. NaN if it leaves the
+  // region first or never gets there. The height is the largest value on the way, or
+  // `ridge` when given (the curvature of the ridge where the ray starts, see ridge_k()):
+  // on a noisy mesh the largest value lies above the ridge by the noise, and its half
+  // height closer to the ridge (the tangency lines of rounded_box_noisy came out a tenth
+  // of an edge into the fillets, its node patches 7 % too small).
+  double shoot(const Face_location& start, const Vec3& dir, std::size_t r, double max_length,
+               double ridge = std::numeric_limits<double>::quiet_NaN()) const
   {
+    const bool fixed_height = std::isfinite(ridge) && ridge > 0;
     // the smoothed curve may run a little on the other side of the region boundary, so the
     // ray may cross other faces until it reaches r, but not after
     bool reached = region_of(start.first) == r;
@@ -1127,7 +1150,7 @@ private:
     // face at the latest, and the rest of the way (rays reach several fillet radii) is
     // saved. The last point of a walk cut short lies in the next face; it is read as a
     // point of the face walked through, as it would be on the whole walk.
-    double seen = k_at(start);
+    double seen = fixed_height ? ridge : k_at(start);
     bool cut_next = false, cut = false;
     face_descriptor last_walked = start.first;
     auto keep_going = [&](face_descriptor f) {
@@ -1137,19 +1160,19 @@ private:
       const auto c = walker_.corners(f);
       const double k0 = vertex_k(c[0]), k1 = vertex_k(c[1]), k2 = vertex_k(c[2]);
       cut_next = region_of(f) == r && std::max(k0, std::max(k1, k2)) < 0.5 * seen;
-      seen = std::max(seen, std::min(k0, std::min(k1, k2)));
+      if(!fixed_height) seen = std::max(seen, std::min(k0, std::min(k1, k2)));
       last_walked = f;
       return true;
     };
     const auto path = walker_.walk(start, dir, max_length, keep_going);
     const auto& pts = path.points;
-    double highest = pts.empty() ? 0. : k_at(pts[0].location);
+    double highest = fixed_height ? ridge : pts.empty() ? 0. : k_at(pts[0].location);
     for(std::size_t k = 0; k + 1 < pts.size(); ++k)
     {
       const face_descriptor f = cut && k + 2 == pts.size() ? last_walked : pts[k + 1].location.first;
       if(region_of(f) == r && initial_[get(fim_, f)]) return narrow_blend_tangency(pts[k + 1].length, path, r, k + 1, cut, last_walked);
       const double k0 = k_at(pts[k].location), k1 = k_at(pts[k + 1].location);
-      highest = std::max(highest, k0);
+      if(!fixed_height) highest = std::max(highest, k0);
       const double flat = 0.5 * highest;
       if(k1 < flat && region_of(f) == r)
       {
@@ -1238,7 +1261,7 @@ private:
     for(std::size_t k = 0; k < samples; ++k)
     {
       starts[k] = ray_start(pl, a + dt * double(k), side);
-      d[k] = shoot(starts[k].first, starts[k].second, r, max_ray);
+      d[k] = shoot(starts[k].first, starts[k].second, r, max_ray, ridge_k(e, pl, a + dt * double(k)));
     }
     // the ends: distance to the offset node (an arc of the fillet's radius), or at a
     // split the first valid value from that end
