@@ -164,7 +164,9 @@ feature curves:
    the two offset nodes of a fillet lie at different places along it; on a clean mesh,
    its node curve is then its cross-section through the one further from the node, and
    in the other face its offset curve runs on to that section: that face's offset node
-   is split, its halves joined by a node curve, as the CAD kernel's blend is bounded.
+   is split, its halves joined by a node curve, as the CAD kernel's blend is bounded
+   (at a tapered fillet, only if the radii of the other fillets at the two corners
+   explain the shift to half an edge).
 4. **Cells**: one face patch per region, bounded by its offset curves; one fillet per
    feature edge, bounded by its two offset curves and two node curves; one node patch per
    node, bounded by its node curves. Where the offset nodes of the two ends of an edge

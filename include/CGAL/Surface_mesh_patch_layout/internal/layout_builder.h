@@ -704,15 +704,22 @@ private:
         if(bounding_edges(n, r).size() != 2) continue;
         // The shift must come from the radii: in each face the corner lies a radius of
         // the face's other fillet along e, so the near face's other fillet is the
-        // narrower, clearly (by more than the estimates scatter), or a fillet there
-        // tapers (its radius near the corner is not that of the whole edge). Else it is
-        // the corners' error (a third of an edge in a strip of a few edges).
+        // narrower, clearly (by more than the estimates scatter). Else it is the corners'
+        // error (a third of an edge in a strip of a few edges). Where a fillet tapers
+        // its radius near the corner is not that of the whole edge: the shift must not
+        // be larger than the difference of the radii there, at the corners, by more than
+        // half an edge (a tapered fillet's small-end corner can be off by an edge).
+        const std::size_t other_near = other_edge(n, r, e), other_far = other_edge(n, regions[1 - near], e);
+        if(other_near == none || other_far == none) continue;
         if(!tapered_corner_.count(n))
         {
-          const std::size_t other_near = other_edge(n, r, e), other_far = other_edge(n, regions[1 - near], e);
-          if(other_near == none || other_far == none) continue;
           const double r_near = 1 / kappa_[other_near], r_far = 1 / kappa_[other_far];
           if(!(r_far - r_near > different_radii * r_far)) continue;
+        }
+        else
+        {
+          const double r_near = radius_near(other_near, p[near]), r_far = radius_near(other_far, p[1 - near]);
+          if(!(std::abs(t[0] - t[1]) <= std::max(0., r_far - r_near) + 0.5 * mean_edge_)) continue;
         }
         auto line = corner_line_direction_.find(std::make_tuple(n, r, e));
         if(line == corner_line_direction_.end()) continue;
@@ -737,6 +744,12 @@ private:
       for(const auto& b : bounding_edges(n, r))
         section_end_.emplace(std::make_tuple(n, r, b.first), layout_.offset_nodes[offset_node_of_.at(std::make_pair(n, r))].location);
     }
+  }
+  // the radius of edge e's fillet at its cross-section through point q
+  double radius_near(std::size_t e, const Vec3& q) const
+  {
+    const Polyline pl = polyline_of(e);
+    return pl.p.size() < 2 ? 0. : radius_along(e, pl.index_at(pl.closest(q)));
   }
   // where the offset curve of edge e in region r ends at node n, when placed by
   // place_fillet_ends(); null if not
@@ -947,8 +960,8 @@ private:
   {
     const Polyline pl = polyline_of(e);
     if(pl.p.size() < 2 || !(pl.length() > 0)) return Vec3();
-    const double away = std::min(0.5 * pl.length(), kappa_[e] > 0 ? 2 / kappa_[e] : 0.5 * pl.length());
     const bool at_start = graph_.edges[e].source_node == n;
+    const double away = std::min(0.5 * pl.length(), kappa_[e] > 0 ? 2 / kappa_[e] : 0.5 * pl.length());
     const Vec3 t = pl.at(at_start ? away : pl.length() - away).second;
     return at_start ? t : -t;
   }
