@@ -181,6 +181,9 @@ PARTS = {
     # noise of 9 % of an edge on fillets seven edges wide: the largest curvature along a
     # ray lies above the ridge by the noise
     "fine_noisy_box": (box_part(2.4, 1.8, 1.2, 0.3), 0.04, {"noise": 0.0035}),
+    # tapered fillets from 0.1 (2.2 edges) to 0.35 on a plate 0.8 thick: the upright
+    # fillets are hardly longer than the blends at their ends
+    "coarse_tapered": (tapered_part(0.1, 0.35), 0.045, {}),
 }
 
 

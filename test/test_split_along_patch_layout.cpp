@@ -185,13 +185,17 @@ INSTANTIATE_TEST_SUITE_P(Parts, CellsOnPart, ::testing::Values(SMPL_CELL_PARTS))
 // faces lie at different places along it and the B-rep node blend reaches along the
 // fillet to the further one; a node curve through the nearer corner cuts the blend
 // short by a third of its area. mixed_radii_box has fillets of radii 0.1, 0.15 and 0.2
-// (2 to 4 edges), small_tapered fillets whose radius grows from 0.12 to 0.35.
+// (2 to 4 edges), small_tapered fillets whose radius grows from 0.12 to 0.35,
+// coarse_tapered from 0.1 to 0.35 on a coarser mesh, where the upright fillets (0.8 long)
+// run in the node blends at their ends for most of their length.
 TEST(SplitAlongPatchLayout, NodePatchesWhereFilletsOfDifferentRadiiMeet)
 {
   struct Bar { const char* part; double mean, min; };
-  // node blends' mean / least IoU now: 0.862 / 0.740 and 0.863 / 0.705; with node curves
-  // through the nearer corners: 0.683 / 0.534 and 0.848 / 0.693
-  for(const Bar& bar : {Bar{"mixed_radii_box", 0.85, 0.7}, Bar{"small_tapered", 0.85, 0.7}})
+  // node blends' mean / least IoU now: 0.862 / 0.740, 0.863 / 0.705 and 0.854 / 0.736;
+  // with node curves through the nearer corners: 0.683 / 0.534 and 0.848 / 0.693; with
+  // the angles of coarse_tapered's top corners from the upright fillets' curves at their
+  // middle (162 degrees, not 90: split): 0.822 / 0.573, an upright fillet at 0.79
+  for(const Bar& bar : {Bar{"mixed_radii_box", 0.85, 0.7}, Bar{"small_tapered", 0.85, 0.7}, Bar{"coarse_tapered", 0.84, 0.7}})
   {
     const cad::Part p = cad::load(bar.part);
     const Cut_result r = cut(p.mesh);

@@ -953,7 +953,8 @@ private:
 
   // ---- splits (§4.3, figure 7 right) -------------------------------------------------
   // The direction in which edge e leaves node n: its feature curve's tangent where it
-  // runs in its fillet, two fillet radii from the node (or at its middle if shorter).
+  // runs in its fillet, two fillet radii from the node (or at its middle if shorter; or
+  // its chord, see below).
   // Right at the node the three curves of a corner always meet like a Y, at 120 degrees,
   // whatever the angle between the fillets.
   Vec3 tangent_at_node(std::size_t e, std::size_t n) const
@@ -962,7 +963,16 @@ private:
     if(pl.p.size() < 2 || !(pl.length() > 0)) return Vec3();
     const bool at_start = graph_.edges[e].source_node == n;
     const double away = std::min(0.5 * pl.length(), kappa_[e] > 0 ? 2 / kappa_[e] : 0.5 * pl.length());
-    const Vec3 t = pl.at(at_start ? away : pl.length() - away).second;
+    Vec3 t = pl.at(at_start ? away : pl.length() - away).second;
+    // An edge shorter than six radii runs in the node blends at its ends for much of its
+    // length, and its curve can hook there (coarse_tapered's upright fillets, 0.35 at one
+    // end: the curve runs 75 degrees off the edge at its middle): its chord, from node to
+    // node, where the two differ by more than 45 degrees.
+    if(!(kappa_[e] > 0) || 6 / kappa_[e] >= pl.length())
+    {
+      const Vec3 chord = normalized(pl.p.back() - pl.p.front());
+      if(squared_norm(chord) > 0 && dot(chord, t) < std::cos(M_PI / 4)) t = chord; // both from source to target
+    }
     return at_start ? t : -t;
   }
 
