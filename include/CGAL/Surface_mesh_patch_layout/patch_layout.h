@@ -156,8 +156,9 @@ feature curves:
    the edge's regions are joined by the cut of the mesh with the plane that contains both
    and the mean of their normals. Where two feature edges bounding a region meet at a node
    at an angle above `node_split_angle` (each edge's direction taken two fillet radii
-   from the node, that of its chord if it is shorter than six radii: a short edge runs in
-   the node blends at its ends for much of its length), the offset node is split in two, each the end of
+   from the node; for an edge shorter than six radii, whose curve runs in the node blends
+   at its ends for much of its length, that of its chord where the two differ by more
+   than 45 degrees), the offset node is split in two, each the end of
    its edge's offset curve at the first valid value of its distance function, joined by a
    node curve (figure 7, right); unless the two tangency lines meet at a clear corner
    (at more than 15 degrees, near the first guess), which is then the one offset node of
