@@ -3,8 +3,10 @@
 //
 // Quality against B-rep ground truth, one row per part and method:
 //
-//   score_parts FOLDER [--no-peers] [--details]   (parts NAME.off with NAME.gt, as made by scripts/make_parts.py)
+//   score_parts FOLDER [--no-peers] [--details] [--tau X]   (parts NAME.off with NAME.gt, as made by scripts/make_parts.py)
 //
+// --tau: our flatness threshold for every part instead of the default (to explore parts
+// whose primary surfaces are not all planes).
 // --details: after each part's row of ours, the mean best IoU of the B-rep surfaces of each
 // class, and one line per surface not matched (best IoU at most 0.8): its id, class, best
 // IoU and centroid, to find it in a picture.
@@ -30,6 +32,7 @@
 #include <array>
 #include <cmath>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -111,13 +114,14 @@ void print_unmatched(const Part& p, const scoring::Partition_score& s)
   }
 }
 
-void score_ours(const std::string& name, const Part& p, bool details)
+void score_ours(const std::string& name, const Part& p, bool details, double tau)
 {
   Mesh m = p.mesh;
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::size_t> region(m.number_of_faces());
   const auto region_map = boost::make_iterator_property_map(region.begin(), get(boost::face_index, m));
-  const auto graph = PL::compute_feature_graph(m, region_map);
+  const auto graph = tau > 0 ? PL::compute_feature_graph(m, region_map, CGAL::parameters::flatness_threshold(tau))
+                             : PL::compute_feature_graph(m, region_map);
   const auto layout = PL::compute_patch_layout(m, graph, CGAL::parameters::face_region_map(region_map));
   auto patch = m.add_property_map<face_descriptor, std::size_t>("f:patch").first;
   auto type = m.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
@@ -148,15 +152,17 @@ void score_peer(const std::string& name, const char* method, const Part& p, cons
 int main(int argc, char** argv)
 {
   bool peers = true, details = false;
+  double tau = 0; // 0: the default flatness threshold
   for(int i = 2; i < argc; ++i)
   {
     if(std::strcmp(argv[i], "--no-peers") == 0) peers = false;
     else if(std::strcmp(argv[i], "--details") == 0) details = true;
+    else if(std::strcmp(argv[i], "--tau") == 0 && i + 1 < argc && (tau = std::atof(argv[i + 1])) > 0) ++i;
     else argc = 0;
   }
   if(argc < 2)
   {
-    std::cerr << "usage: score_parts FOLDER [--no-peers] [--details]\n";
+    std::cerr << "usage: score_parts FOLDER [--no-peers] [--details] [--tau X]\n";
     return 2;
   }
   std::vector<std::string> names;
@@ -171,7 +177,7 @@ int main(int argc, char** argv)
   {
     Part p;
     if(!load(std::string(argv[1]) + "/" + n, p)) { std::printf("| %s | cannot read the part or its ground truth |\n", n.c_str()); status = 1; continue; }
-    try { score_ours(n, p, details); }
+    try { score_ours(n, p, details, tau); }
     catch(const std::exception& e) { std::printf("| %s | patch layout | error: %s |\n", n.c_str(), e.what()); status = 1; }
     if(!peers) continue;
     auto start = std::chrono::steady_clock::now();
