@@ -109,6 +109,19 @@ def sharp_box_part():
     return build
 
 
+def holed_plate_part(dx, dy, dz, hole_radius, radius):
+    """A plate with a round through hole at its centre, every edge filleted: the hole's
+    wall is a cylinder joined to the top and bottom faces by two blends that are closed
+    loops."""
+    def build():
+        plate = gmsh.model.occ.addBox(0, 0, 0, dx, dy, dz)
+        hole = gmsh.model.occ.addCylinder(dx / 2, dy / 2, -1, 0, 0, dz + 2, hole_radius)
+        cut, _ = gmsh.model.occ.cut([(3, plate)], [(3, hole)])
+        gmsh.model.occ.synchronize()
+        fillet_every_edge(cut[0][1], radius)
+    return build
+
+
 def disc_part(radius):
     """A cylinder with filleted rims: two feature edges that are closed loops, no node."""
     def build():
@@ -161,6 +174,10 @@ PARTS = {
     "coarse_box": (box_part(4, 3, 2, 0.4), 0.3, {}),
     "thin_plate": (box_part(4, 3, 0.7, 0.2), 0.045, {}),
     "small_disc": (disc_part(0.15), 0.05, {}),
+    # a curved wall (curvature 2, a quarter of the blends') between the top and bottom
+    # faces: at the default tau it is no face of its own, and its feature edge is a loop
+    # across the wall's minimal curvature direction
+    "holed_plate": (holed_plate_part(4, 3, 0.8, 0.6, 0.15), 0.05, {}),
     "small_hip_roof": (hip_roof_part(3.2, 3.0, 1.0, 35, 0.3), 0.075, {}),
     # the same roof with a ridge 0.02 long, a quarter of an edge: its two nodes are one
     # point at the resolution of the mesh

@@ -7,10 +7,12 @@
 
 #include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <map>
 #include <random>
@@ -229,6 +231,62 @@ TEST(FeatureGraph, OpenTrayHasOneRegionPerPlaneAndBorderEdges)
   EXPECT_GT(border_nodes, 0u);
   for(const auto& n : r.graph.nodes)
     if(!n.on_border) EXPECT_GE(n.regions.size(), 3u);
+}
+
+TEST(FeatureGraph, CurvedWallOfAHoleIsARegionOfItsOwn)
+{
+  // holed_plate: a plate 4 x 3 x 0.8 with a hole of radius 0.6 through its centre (axis
+  // x = 2, y = 1.5), fillets of radius 0.15. The hole's wall (curvature 1/0.6, a quarter
+  // of the fillets') is a face of the part: an initial region of its own, besides the six
+  // planes, and the rims are feature edges around it.
+  const cad::Part p = cad::load("holed_plate");
+  // the B-rep wall: the surface whose faces lie at the hole's radius, between the rims
+  std::map<int, double> area_at_radius;
+  auto radius_of = [&](face_descriptor f) {
+    const K::Point_3 c = CGAL::centroid(p.mesh.point(p.mesh.source(p.mesh.halfedge(f))), p.mesh.point(p.mesh.target(p.mesh.halfedge(f))),
+                                        p.mesh.point(p.mesh.target(p.mesh.next(p.mesh.halfedge(f)))));
+    return std::hypot(c.x() - 2, c.y() - 1.5);
+  };
+  for(face_descriptor f : p.mesh.faces())
+    if(std::abs(radius_of(f) - 0.6) < 0.01) area_at_radius[p.surface[f]] += CGAL::Polygon_mesh_processing::face_area(f, p.mesh);
+  int wall = -1;
+  for(const auto& sa : area_at_radius) if(wall < 0 || sa.second > area_at_radius[wall]) wall = sa.first;
+  ASSERT_GE(wall, 0);
+
+  const Result r = run(p.mesh);
+  expect_invariants(p.mesh, r);
+  ASSERT_EQ(r.graph.regions.size(), p.count(cad::PLANE) + 1);
+  // the wall's region: the one whose initial faces lie on the wall
+  double wall_area = 0;
+  std::map<std::size_t, double> initial_on_wall; // region -> area of its initial faces on the wall
+  for(face_descriptor f : p.mesh.faces())
+    if(p.surface[f] == wall) wall_area += CGAL::Polygon_mesh_processing::face_area(f, p.mesh);
+  std::size_t wall_region = PL::no_region;
+  for(std::size_t k = 0; k < r.graph.regions.size(); ++k)
+  {
+    double on = 0, off = 0;
+    for(face_descriptor f : r.graph.regions[k].initial_faces)
+      (p.surface[f] == wall ? on : off) += CGAL::Polygon_mesh_processing::face_area(f, p.mesh);
+    if(on > off) { EXPECT_EQ(wall_region, PL::no_region) << "two regions on the wall"; wall_region = k; initial_on_wall[k] = on; }
+    else EXPECT_LT(on, 0.01 * wall_area) << "a plane's region reaches into the wall";
+  }
+  ASSERT_NE(wall_region, PL::no_region);
+  EXPECT_GT(initial_on_wall[wall_region], 0.8 * wall_area);
+  // its two rims: closed feature edges without nodes, at the wall's ends
+  std::size_t rims = 0;
+  for(const auto& e : r.graph.edges)
+    if(e.left_region == wall_region || e.right_region == wall_region)
+    {
+      EXPECT_TRUE(e.is_closed());
+      ++rims;
+    }
+  EXPECT_EQ(rims, 2u);
+
+  // without the detection, the wall is grown into from the top and bottom faces
+  std::vector<std::size_t> region(p.mesh.number_of_faces());
+  const Graph off = PL::compute_feature_graph(p.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh)),
+                                              CGAL::parameters::detect_curved_walls(false));
+  EXPECT_EQ(off.regions.size(), p.count(cad::PLANE));
 }
 
 TEST(FeatureGraph, ScaleInvariant)

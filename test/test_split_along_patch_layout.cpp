@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -210,6 +211,43 @@ TEST(SplitAlongPatchLayout, NodePatchesWhereFilletsOfDifferentRadiiMeet)
     EXPECT_GE(*std::min_element(node_blends.begin(), node_blends.end()), bar.min) << bar.part;
     EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
   }
+}
+
+// holed_plate (hole of radius 0.6 about x = 2, y = 1.5, fillets 0.15): the hole's wall is
+// a face of its own, its rims are fillets between it and the top and bottom faces. The
+// ground truth's rule calls them node blends (a blend is a fillet only between two
+// planes); held to the classes a B-rep with a cylinder face has (wall: face, rims:
+// fillets), the layout must match as well as on a part of planes.
+TEST(SplitAlongPatchLayout, HoleWallIsAFacePatchAndItsRimsFillets)
+{
+  cad::Part p = cad::load("holed_plate");
+  std::map<int, std::pair<double, double>> radial; // surface -> (sum of area * distance to the axis, area)
+  for(face_descriptor f : p.mesh.faces())
+  {
+    const auto h = p.mesh.halfedge(f);
+    const K::Point_3 c = CGAL::centroid(p.mesh.point(p.mesh.source(h)), p.mesh.point(p.mesh.target(h)), p.mesh.point(p.mesh.target(p.mesh.next(h))));
+    const double a = PMP::face_area(f, p.mesh);
+    radial[p.surface[f]].first += a * std::hypot(c.x() - 2, c.y() - 1.5);
+    radial[p.surface[f]].second += a;
+  }
+  std::size_t wall = 0, rims = 0;
+  std::map<int, int> cls = p.class_of_surface();
+  for(const auto& s : radial)
+  {
+    const double r = s.second.first / s.second.second; // mean distance to the axis
+    if(std::abs(r - 0.6) < 0.01) { cls[s.first] = cad::PLANE; ++wall; }
+    else if(r > 0.6 && r < 0.75) { cls[s.first] = cad::FILLET; ++rims; }
+  }
+  ASSERT_EQ(wall, 1u);
+  ASSERT_EQ(rims, 2u);
+  for(face_descriptor f : p.mesh.faces()) p.brep_class[f] = cls[p.surface[f]];
+  const Cut_result r = cut(p.mesh);
+  const auto s = score(p, r.mesh, r.source, r.patch, r.type);
+  RecordProperty("type_share", std::to_string(s.type_share));
+  EXPECT_GE(s.type_share, 0.97);
+  EXPECT_EQ(s.matched, s.surfaces);
+  EXPECT_TRUE(cells_connected(r.mesh, r.patch));
+  EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
 }
 
 // the noisy boxes (noise of 8 and 9 % of an edge, fillets four and seven edges wide): a

@@ -512,15 +512,25 @@ TEST(UnusualInput, ThinPlateShortEdges)
 
 TEST(UnusualInput, FeatureEdgesThatAreClosedLoops)
 {
-  // a disc: two rims without nodes. With the default tau the cylinder side (curvature
-  // 1/1.5) counts as curved and joins the flat faces: one loop; with tau above its
-  // curvature it is a face of its own: two loops
+  // a disc: two rims without nodes. Its cylinder side (curvature 1/1.5, a tenth of the
+  // fillets') is a curved wall, a face of its own: three regions, two loops. Without the
+  // wall detection, or with a tau below that curvature, the side joins the flat faces:
+  // one loop between them; with tau above it, it is a face again.
   const cad::Part p = cad::load("small_disc");
   const Result defaults = run(p.mesh);
   EXPECT_EQ(defaults.graph.nodes.size(), 0u);
-  ASSERT_GE(defaults.graph.number_of_feature_edges(), 1u);
+  EXPECT_EQ(defaults.graph.regions.size(), 3u);
+  EXPECT_EQ(defaults.graph.number_of_feature_edges(), 2u);
   for(const auto& e : defaults.graph.edges) EXPECT_TRUE(e.is_closed());
+  EXPECT_EQ(defaults.cells(PL::Cell_type::FACE_PATCH), 3u);
+  EXPECT_EQ(defaults.cells(PL::Cell_type::FILLET), 2u);
   invariants::expect_layout_invariants(p.mesh, defaults.graph, defaults.layout, "disc");
+  const Result no_walls = run(p.mesh, CGAL::parameters::detect_curved_walls(false));
+  EXPECT_EQ(no_walls.graph.nodes.size(), 0u);
+  EXPECT_EQ(no_walls.graph.regions.size(), 2u);
+  ASSERT_GE(no_walls.graph.number_of_feature_edges(), 1u);
+  for(const auto& e : no_walls.graph.edges) EXPECT_TRUE(e.is_closed());
+  invariants::expect_layout_invariants(p.mesh, no_walls.graph, no_walls.layout, "disc without walls");
   const Result r = run(p.mesh, CGAL::parameters::flatness_threshold(1.0));
   expect_counts(r, 3, 2, 0, "disc, tau 1");
   EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 3u);

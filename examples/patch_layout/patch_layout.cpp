@@ -262,6 +262,7 @@ void write_feature_graph(Json_writer& j, const Feature_graph& g)
   j.field("edges", (unsigned long)g.number_of_feature_edges());
   j.field("nodes", (unsigned long)g.nodes.size());
   j.field("border_edges", (unsigned long)border_edges);
+  j.field("curved_walls", (unsigned long)g.curved_walls);
   j.end_object();
 }
 

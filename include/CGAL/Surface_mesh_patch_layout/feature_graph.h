@@ -105,6 +105,8 @@ public:
   double flatness_threshold = 0;
   /// The stability threshold `t` the regions were grown with (0 if the partition was given).
   double stability_threshold = 0;
+  /// The number of regions grown from a curved wall (see `detect_initial_regions()`).
+  std::size_t curved_walls = 0;
 
   /// The number of edges between two regions (border edges not counted).
   std::size_t number_of_feature_edges() const
@@ -339,6 +341,9 @@ graph.
   \cgalParamNBegin{minimum_region_area}
     \cgalParamDescription{see `detect_initial_regions()`}
   \cgalParamNEnd
+  \cgalParamNBegin{detect_curved_walls}
+    \cgalParamDescription{see `detect_initial_regions()`}
+  \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \throws Invalid_input for a mesh that is empty, not triangulated or has non-finite coordinates
@@ -372,6 +377,7 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   Feature_graph<TriangleMesh> graph = internal::build_feature_graph(tm, fim, label, n);
   graph.flatness_threshold = tau;
   graph.stability_threshold = t;
+  graph.curved_walls = flat.curved_walls;
   for(auto f : faces(tm))
   {
     const std::size_t i = get(fim, f);

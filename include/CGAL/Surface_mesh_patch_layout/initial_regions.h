@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/curved_walls.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_adjacency.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
@@ -68,20 +69,24 @@ struct Exactly_flat
 // edges); components of area below `min_area` are noise and get `no_region`. Then, if
 // given, the components of the exactly flat faces (joined across edges and corners)
 // that touch no flat face: planes too narrow for any face to have a blurred curvature
-// below tau (a strip two edges wide between two fillets).
+// below tau (a strip two edges wide between two fillets). Last, if given, the components
+// of the faces on curved walls (see curved_walls.h).
 inline std::size_t label_flat_components(const Face_adjacency& adjacency, const std::vector<Face_k>& curv,
                                          const std::vector<float>& area, double tau, double min_area,
-                                         std::vector<std::size_t>& label, const Exactly_flat& exact = {})
+                                         std::vector<std::size_t>& label, const Exactly_flat& exact = {},
+                                         const std::vector<char>& wall = {})
 {
   label.assign(adjacency.size(), no_region);
   std::vector<char> visited(adjacency.size(), 0);
   std::vector<std::size_t> component, stack;
   auto flat = [&](std::size_t i) { return std::abs(curv[i].k_max) < tau; };
   std::size_t count = 0;
-  for(int pass = 0; pass < (exact.empty() ? 1 : 2); ++pass)
+  // pass 0: the flat faces; 1: the exactly flat ones that touch none; 2: the curved walls
+  for(int pass = 0; pass < 3; ++pass)
     for(std::size_t seed = 0; seed < adjacency.size(); ++seed)
     {
-      const auto member = [&](std::size_t i) { return pass == 0 ? flat(i) : bool(exact.face[i]); };
+      if((pass == 1 && exact.empty()) || (pass == 2 && wall.empty())) break;
+      const auto member = [&](std::size_t i) { return pass == 0 ? flat(i) : pass == 1 ? bool(exact.face[i]) : bool(wall[i]); };
       if(visited[seed] || !member(seed)) continue;
       component.clear();
       stack.assign(1, seed);
@@ -181,6 +186,7 @@ struct Flat_parts
   double mean_edge = 0, tau = 0, min_area = 0;
   std::vector<std::size_t> label;
   std::size_t count = 0;
+  std::size_t curved_walls = 0; // initial regions that are curved walls (see curved_walls.h)
   Face_adjacency adjacency; // the face neighbours the growing walks next
 };
 
@@ -202,7 +208,21 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   fp.min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * fp.mean_edge * fp.mean_edge);
   const Exactly_flat exact = fp.tau > 0 && std::isfinite(fp.tau) ? exactly_flat_faces(tm, vpm, fim, fp.adjacency, fp.curvature, fp.tau)
                                                                   : Exactly_flat();
-  fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label, exact);
+  Curved_walls walls;
+  if(choose_parameter(get_parameter(np, internal_np::detect_curved_walls), true) && fp.tau > 0 && std::isfinite(fp.tau))
+  {
+    const Face_geometry<TriangleMesh, VertexPointMap> geometry(tm, vpm);
+    const double cap = wall_curvature_cap(fp.curvature, fp.area, fp.tau);
+    std::vector<Vec3> normal(fp.curvature.size()); // of the faces a wall can have
+    for(auto f : faces(tm))
+    {
+      const double k = std::abs(fp.curvature[get(fim, f)].k_max);
+      if(k >= fp.tau && k < cap) normal[get(fim, f)] = geometry.normal(f);
+    }
+    walls = find_curved_walls(fp.curvature, fp.area, normal, fp.adjacency, fp.tau, cap, fp.mean_edge);
+  }
+  fp.curved_walls = walls.count;
+  fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label, exact, walls.face);
   return fp;
 }
 
@@ -259,6 +279,16 @@ plane, where such faces of a narrow strip touch) that touch no face below `tau` 
 initial regions too, if not smaller than `minimum_region_area`. On a noisy mesh no face is
 flat in that sense, and only `tau` decides.
 
+A curved wall (the cylinder of a round hole or of a boss, the side of a disc) is a face of
+the part too, though its curvature `1/R` is far above `tau`: each is an initial region of
+its own. A wall is a connected set of faces at or above `tau` that are cylindrical
+(`|k_min| < 0.35 |k_max|`, which rules out the spheres and saddles of node blends), of
+nearly equal curvature (within a factor 1.3 of the least curved one), that turn all the
+way round (the area-weighted mean of their normals is at most 0.35 long: a fillet between
+perpendicular faces turns a quarter, 0.9) and are at least four edge lengths high, on a
+part whose blends are at least 2.5 times as curved (comparing medians). A partial
+cylinder (a half-round end of a slot) is a blend as before.
+
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`
 
@@ -282,6 +312,12 @@ flat in that sense, and only `tau` decides.
     \cgalParamDescription{flat components of smaller area are noise and form no region}
     \cgalParamType{`double`}
     \cgalParamDefault{25 times the squared mean edge length (about 60 triangles)}
+  \cgalParamNEnd
+  \cgalParamNBegin{detect_curved_walls}
+    \cgalParamDescription{whether curved walls are initial regions; without, a wall is grown
+      into by the regions at its ends, which meet in a loop across it}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map, face_index_map}
     \cgalParamDescription{as in `estimate_vertex_principal_curvatures()`}

@@ -20,6 +20,7 @@ CGAL_add_named_parameter(ball_radius_t, ball_radius, ball_radius)
 CGAL_add_named_parameter(flatness_threshold_t, flatness_threshold, flatness_threshold)
 CGAL_add_named_parameter(stability_threshold_t, stability_threshold, stability_threshold)
 CGAL_add_named_parameter(minimum_region_area_t, minimum_region_area, minimum_region_area)
+CGAL_add_named_parameter(detect_curved_walls_t, detect_curved_walls, detect_curved_walls)
 // feature curve smoothing
 CGAL_add_named_parameter(number_of_smoothing_steps_t, number_of_smoothing_steps, number_of_smoothing_steps)
 CGAL_add_named_parameter(smoothing_step_size_t, smoothing_step_size, smoothing_step_size)

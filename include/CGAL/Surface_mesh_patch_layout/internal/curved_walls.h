@@ -1,0 +1,130 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Curved walls: cylinders of a part that are faces of their own rather than blends (the
+// wall of a round hole or of a boss, the side of a disc). Their curvature lies between
+// the planes' and the blends', above any flatness threshold that keeps the blends'
+// blurred edges out of the planes; step 2 makes each an initial region of its own.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_CURVED_WALLS_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_CURVED_WALLS_H
+
+#include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_adjacency.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+namespace internal {
+
+// A face is cylindrical where |k_min| is below this share of |k_max|: walls and fillets
+// are, the spheres and saddles of node blends are not (which keeps a ring of fillets
+// joined by corner blends from passing for a wall).
+constexpr double wall_cylinder_ratio = 0.35;
+// A wall's faces have curvatures within this factor of its least curved face (the
+// estimate varies by a few percent on a clean cylinder; the blur towards the much more
+// curved blends beside it is cut off).
+constexpr double wall_curvature_band = 1.3;
+// A wall turns all the way round: the area-weighted mean of its normals is at most this
+// long (0 for a whole cylinder, 0.64 for a half, 0.9 for the quarter turn of a fillet
+// between perpendicular faces).
+constexpr double wall_mean_normal = 0.35;
+// A wall is at least this many mean edge lengths high (its area times its curvature over
+// 2 pi): the blurred rings where a wall's curvature rises into a blend are a few edges high.
+constexpr double wall_height_edges = 4;
+// The blends must be this many times more curved than the walls (comparing the medians)
+// for a wall to be told from a blend of a large radius.
+constexpr double wall_blend_separation = 2.5;
+
+struct Curved_walls
+{
+  std::size_t count = 0;  // walls found
+  std::vector<char> face; // by face index: on a wall (empty if there is none)
+};
+
+// The largest |k_max| a face of a wall can have: a wall is at least wall_blend_separation
+// times less curved than the blends, whose curvature is at most that of the sharpest
+// (the 99th area percentile of the faces at or above tau), and its faces lie within
+// wall_curvature_band of its least curved one. Only the faces below it need looking at.
+inline double wall_curvature_cap(const std::vector<Face_k>& curv, const std::vector<float>& area, double tau)
+{
+  std::vector<std::pair<double, double>> curved; // (|k_max|, area)
+  for(std::size_t i = 0; i < curv.size(); ++i)
+    if(std::abs(curv[i].k_max) >= tau) curved.emplace_back(std::abs(curv[i].k_max), area[i]);
+  return curved.empty() ? 0. : weighted_quantile(curved, 0.99) / wall_blend_separation * wall_curvature_band;
+}
+
+// The curved walls among the faces at or above the flatness threshold `tau`: connected
+// sets of cylindrical faces of nearly equal curvature (flooded from the least curved face
+// not yet reached, across edges, within wall_curvature_band of it) that turn all the way
+// round and are high enough, when the other curved faces (the blends) are clearly more
+// curved. `cap` is wall_curvature_cap(); `normal` holds the unit normal of every face
+// with |k_max| in [tau, cap), by face index.
+inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std::vector<float>& area,
+                                      const std::vector<Vec3>& normal, const Face_adjacency& adjacency, double tau,
+                                      double cap, double mean_edge)
+{
+  Curved_walls out;
+  if(!(tau > 0) || !std::isfinite(tau) || !(cap > tau) || !(mean_edge > 0)) return out;
+  const std::size_t n = curv.size();
+  auto abs_k = [&](std::size_t i) { return double(std::abs(curv[i].k_max)); };
+  auto cylindrical = [&](std::size_t i) {
+    return abs_k(i) >= tau && abs_k(i) < cap && std::abs(curv[i].k_min) < wall_cylinder_ratio * abs_k(i);
+  };
+  std::vector<std::size_t> seeds;
+  for(std::size_t i = 0; i < n; ++i) if(cylindrical(i)) seeds.push_back(i);
+  std::sort(seeds.begin(), seeds.end(), [&](std::size_t a, std::size_t b) { return abs_k(a) < abs_k(b); });
+  std::vector<char> reached(n, 0), in_wall(n, 0);
+  double wall_k = 0; // |k_max| below which the faces of every wall lie
+  std::vector<std::size_t> component, stack;
+  for(const std::size_t seed : seeds)
+  {
+    if(reached[seed]) continue;
+    const double k0 = abs_k(seed), k1 = k0 * wall_curvature_band;
+    component.clear();
+    stack.assign(1, seed);
+    reached[seed] = 1;
+    double a = 0;
+    Vec3 normal_sum;
+    while(!stack.empty())
+    {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      component.push_back(i);
+      a += area[i];
+      normal_sum += normal[i] * double(area[i]);
+      for(const Face_adjacency::Index j : adjacency[i])
+        if(j != Face_adjacency::none && !reached[j] && cylindrical(j) && abs_k(j) < k1) { reached[j] = 1; stack.push_back(j); }
+    }
+    const double height = a * k0 / (2 * M_PI);
+    if(!(a > 0) || height < wall_height_edges * mean_edge || norm(normal_sum) > wall_mean_normal * a) continue;
+    ++out.count;
+    wall_k = std::max(wall_k, k1);
+    for(std::size_t i : component) in_wall[i] = 1;
+  }
+  if(out.count == 0) return Curved_walls();
+  // the blends: the curved faces above the walls' curvature, outside the walls
+  std::vector<std::pair<double, double>> walls, blends; // (|k_max|, area)
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(in_wall[i]) walls.emplace_back(abs_k(i), area[i]);
+    else if(abs_k(i) >= wall_k) blends.emplace_back(abs_k(i), area[i]);
+  }
+  if(blends.empty() || !(weighted_quantile(blends, 0.5) >= wall_blend_separation * weighted_quantile(walls, 0.5)))
+    return Curved_walls();
+  out.face.swap(in_wall);
+  return out;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif
