@@ -178,6 +178,8 @@ PARTS = {
     # faces: at the default tau it is no face of its own, and its feature edge is a loop
     # across the wall's minimal curvature direction
     "holed_plate": (holed_plate_part(4, 3, 0.8, 0.6, 0.15), 0.05, {}),
+    # the same with noise of 7 % of an edge: the wall's curvature varies by a factor 2
+    "holed_plate_noisy": (holed_plate_part(4, 3, 0.8, 0.6, 0.15), 0.05, {"noise": 0.0035}),
     "small_hip_roof": (hip_roof_part(3.2, 3.0, 1.0, 35, 0.3), 0.075, {}),
     # the same roof with a ridge 0.02 long, a quarter of an edge: its two nodes are one
     # point at the resolution of the mesh

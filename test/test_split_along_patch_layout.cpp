@@ -28,6 +28,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace PL = CGAL::Surface_mesh_patch_layout;
@@ -217,10 +218,13 @@ TEST(SplitAlongPatchLayout, NodePatchesWhereFilletsOfDifferentRadiiMeet)
 // a face of its own, its rims are fillets between it and the top and bottom faces. The
 // ground truth's rule calls them node blends (a blend is a fillet only between two
 // planes); held to the classes a B-rep with a cylinder face has (wall: face, rims:
-// fillets), the layout must match as well as on a part of planes.
-TEST(SplitAlongPatchLayout, HoleWallIsAFacePatchAndItsRimsFillets)
+// fillets), the layout must match as well as on a part of planes (with noise of 7 % of
+// an edge: the bar of the noisy boxes).
+class HoleWall : public ::testing::TestWithParam<std::pair<const char*, double>> {};
+
+TEST_P(HoleWall, IsAFacePatchAndItsRimsFillets)
 {
-  cad::Part p = cad::load("holed_plate");
+  cad::Part p = cad::load(GetParam().first);
   std::map<int, std::pair<double, double>> radial; // surface -> (sum of area * distance to the axis, area)
   for(face_descriptor f : p.mesh.faces())
   {
@@ -244,11 +248,13 @@ TEST(SplitAlongPatchLayout, HoleWallIsAFacePatchAndItsRimsFillets)
   const Cut_result r = cut(p.mesh);
   const auto s = score(p, r.mesh, r.source, r.patch, r.type);
   RecordProperty("type_share", std::to_string(s.type_share));
-  EXPECT_GE(s.type_share, 0.97);
+  EXPECT_GE(s.type_share, GetParam().second);
   EXPECT_EQ(s.matched, s.surfaces);
   EXPECT_TRUE(cells_connected(r.mesh, r.patch));
   EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
 }
+
+INSTANTIATE_TEST_SUITE_P(Parts, HoleWall, ::testing::Values(std::make_pair("holed_plate", 0.97), std::make_pair("holed_plate_noisy", 0.95)));
 
 // the noisy boxes (noise of 8 and 9 % of an edge, fillets four and seven edges wide): a
 // lower bar for the type share (the boundaries jitter with the noise), but every surface

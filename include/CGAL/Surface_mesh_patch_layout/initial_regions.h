@@ -212,14 +212,20 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   if(choose_parameter(get_parameter(np, internal_np::detect_curved_walls), true) && fp.tau > 0 && std::isfinite(fp.tau))
   {
     const Face_geometry<TriangleMesh, VertexPointMap> geometry(tm, vpm);
-    const double cap = wall_curvature_cap(fp.curvature, fp.area, fp.tau);
+    // on a clean mesh the planes and the blends lie orders of magnitude apart (130 to 630
+    // times on our parts), on a noisy one ten times (see curvature_classes.h)
+    std::vector<float> abs_k(fp.curvature.size());
+    for(std::size_t i = 0; i < abs_k.size(); ++i) abs_k[i] = std::abs(fp.curvature[i].k_max);
+    const bool clean = split_curvature_classes(abs_k, fp.area, fp.mean_edge).separation() >= clean_mesh_separation;
+    const double band = clean ? wall_curvature_band : noisy_wall_curvature_band;
+    const double cap = wall_curvature_cap(fp.curvature, fp.area, fp.tau, band);
     std::vector<Vec3> normal(fp.curvature.size()); // of the faces a wall can have
     for(auto f : faces(tm))
     {
       const double k = std::abs(fp.curvature[get(fim, f)].k_max);
       if(k >= fp.tau && k < cap) normal[get(fim, f)] = geometry.normal(f);
     }
-    walls = find_curved_walls(fp.curvature, fp.area, normal, fp.adjacency, fp.tau, cap, fp.mean_edge);
+    walls = find_curved_walls(fp.curvature, fp.area, normal, fp.adjacency, fp.tau, band, cap, fp.mean_edge);
   }
   fp.curved_walls = walls.count;
   fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label, exact, walls.face);
@@ -283,11 +289,12 @@ A curved wall (the cylinder of a round hole or of a boss, the side of a disc) is
 the part too, though its curvature `1/R` is far above `tau`: each is an initial region of
 its own. A wall is a connected set of faces at or above `tau` that are cylindrical
 (`|k_min| < 0.35 |k_max|`, which rules out the spheres and saddles of node blends), of
-nearly equal curvature (within a factor 1.3 of the least curved one), that turn all the
-way round (the area-weighted mean of their normals is at most 0.35 long: a fillet between
-perpendicular faces turns a quarter, 0.9) and are at least four edge lengths high, on a
-part whose blends are at least 2.5 times as curved (comparing medians). A partial
-cylinder (a half-round end of a slot) is a blend as before.
+nearly equal curvature (within a factor 1.3 of the least curved one, 2 on a noisy mesh,
+whose planes and blends are less than 50 times as curved as each other), that turn all
+the way round (the area-weighted mean of their normals is at most 0.35 long; that of a
+fillet between perpendicular faces, a quarter turn, is 0.9 long) and are at least four
+edge lengths high, on a part whose blends are at least 2.5 times as curved (comparing
+medians). A partial cylinder (the half-round end of a slot) is a blend as before.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`

@@ -30,8 +30,10 @@ namespace internal {
 constexpr double wall_cylinder_ratio = 0.35;
 // A wall's faces have curvatures within this factor of its least curved face (the
 // estimate varies by a few percent on a clean cylinder; the blur towards the much more
-// curved blends beside it is cut off).
+// curved blends beside it is cut off). On a noisy mesh it varies by a factor 2 between
+// the 10th and the 90th percentile of a wall's faces (noise of 7 % of an edge).
 constexpr double wall_curvature_band = 1.3;
+constexpr double noisy_wall_curvature_band = 2;
 // A wall turns all the way round: the area-weighted mean of its normals is at most this
 // long (0 for a whole cylinder, 0.64 for a half, 0.9 for the quarter turn of a fillet
 // between perpendicular faces).
@@ -52,24 +54,25 @@ struct Curved_walls
 // The largest |k_max| a face of a wall can have: a wall is at least wall_blend_separation
 // times less curved than the blends, whose curvature is at most that of the sharpest
 // (the 99th area percentile of the faces at or above tau), and its faces lie within
-// wall_curvature_band of its least curved one. Only the faces below it need looking at.
-inline double wall_curvature_cap(const std::vector<Face_k>& curv, const std::vector<float>& area, double tau)
+// `band` of its least curved one. Only the faces below it need looking at.
+inline double wall_curvature_cap(const std::vector<Face_k>& curv, const std::vector<float>& area, double tau, double band)
 {
   std::vector<std::pair<double, double>> curved; // (|k_max|, area)
   for(std::size_t i = 0; i < curv.size(); ++i)
     if(std::abs(curv[i].k_max) >= tau) curved.emplace_back(std::abs(curv[i].k_max), area[i]);
-  return curved.empty() ? 0. : weighted_quantile(curved, 0.99) / wall_blend_separation * wall_curvature_band;
+  return curved.empty() ? 0. : weighted_quantile(curved, 0.99) / wall_blend_separation * band;
 }
 
 // The curved walls among the faces at or above the flatness threshold `tau`: connected
 // sets of cylindrical faces of nearly equal curvature (flooded from the least curved face
-// not yet reached, across edges, within wall_curvature_band of it) that turn all the way
+// not yet reached, across edges, within `band` of it: wall_curvature_band, or
+// noisy_wall_curvature_band on a noisy mesh) that turn all the way
 // round and are high enough, when the other curved faces (the blends) are clearly more
 // curved. `cap` is wall_curvature_cap(); `normal` holds the unit normal of every face
 // with |k_max| in [tau, cap), by face index.
 inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std::vector<float>& area,
                                       const std::vector<Vec3>& normal, const Face_adjacency& adjacency, double tau,
-                                      double cap, double mean_edge)
+                                      double band, double cap, double mean_edge)
 {
   Curved_walls out;
   if(!(tau > 0) || !std::isfinite(tau) || !(cap > tau) || !(mean_edge > 0)) return out;
@@ -87,7 +90,7 @@ inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std
   for(const std::size_t seed : seeds)
   {
     if(reached[seed]) continue;
-    const double k0 = abs_k(seed), k1 = k0 * wall_curvature_band;
+    const double k0 = abs_k(seed), k1 = k0 * band;
     component.clear();
     stack.assign(1, seed);
     reached[seed] = 1;
