@@ -203,6 +203,8 @@ PARTS = {
     # tapered fillets from 0.1 (2.2 edges) to 0.35 on a plate 0.8 thick: the upright
     # fillets are hardly longer than the blends at their ends
     "coarse_tapered": (tapered_part(0.1, 0.35), 0.045, {}),
+    # the same at the resolution of the dev part tapered_plate (radius 0.1 = 3.3 edges)
+    "fine_tapered": (tapered_part(0.1, 0.35), 0.03, {}),
 }
 
 

@@ -160,11 +160,13 @@ TEST(SplitAlongPatchLayout, NewVerticesLieOnTheCurves)
 // whose walls are plane strips four edges wide between two fillets, with fillets at their
 // ends as short as the strips are wide (a curvature kernel wider than an edge left the
 // strips without flat faces: no region, no face patch, 19 of 50 surfaces matched with
-// the kernel of twice the edge length). small_tapered (variable radius) and small_gable (a
-// ridge fillet 1.3 edges wide) are scored by benchmark/score_parts but not held to this
-// bar (some of their node blends are matched below IoU 0.8).
+// the kernel of twice the edge length), and a plate with tapered fillets (radius 0.1 to
+// 0.35) at the resolution of the dev part tapered_plate (the smallest radius 3.3 edges).
+// small_tapered and coarse_tapered (the same fillets at 2.4 and 2.2 edges) and
+// small_gable (a ridge fillet 1.3 edges wide) are scored by benchmark/score_parts but not
+// held to this bar (some of their node blends are matched below IoU 0.8).
 #ifndef SMPL_CELL_PARTS
-#define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray", "small_pocket", "small_hip_roof", "steep_hip_roof", "narrow_walls"
+#define SMPL_CELL_PARTS "small_box", "small_bracket", "small_slot", "small_tray", "small_pocket", "small_hip_roof", "steep_hip_roof", "narrow_walls", "fine_tapered"
 #endif
 
 class CellsOnPart : public ::testing::TestWithParam<std::string> {};
