@@ -174,9 +174,9 @@ PARTS = {
     "coarse_box": (box_part(4, 3, 2, 0.4), 0.3, {}),
     "thin_plate": (box_part(4, 3, 0.7, 0.2), 0.045, {}),
     "small_disc": (disc_part(0.15), 0.05, {}),
-    # a curved wall (curvature 2, a quarter of the blends') between the top and bottom
-    # faces: at the default tau it is no face of its own, and its feature edge is a loop
-    # across the wall's minimal curvature direction
+    # a curved wall (curvature 1/0.6, a quarter of the fillets') between the top and
+    # bottom faces: far above tau, a face of its own all the same (a curved wall, see
+    # detect_initial_regions()); its rims are feature edges that are closed loops
     "holed_plate": (holed_plate_part(4, 3, 0.8, 0.6, 0.15), 0.05, {}),
     # the same with noise of 7 % of an edge: the wall's curvature varies by a factor 2
     "holed_plate_noisy": (holed_plate_part(4, 3, 0.8, 0.6, 0.15), 0.05, {"noise": 0.0035}),
