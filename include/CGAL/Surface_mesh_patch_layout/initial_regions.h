@@ -44,15 +44,20 @@ namespace internal {
 // (nothing is flat) when the curvature does not split into two classes far apart, a
 // factor of at least 4 between their means (a sphere, a torus), and a threshold above
 // every curvature when the part is flat everywhere.
-inline double otsu_flatness_threshold(const std::vector<Face_k>& curv, const std::vector<float>& area,
-                                      double mean_edge)
+inline double otsu_flatness_threshold(const Curvature_classes& classes)
 {
-  std::vector<float> abs_k(curv.size());
-  for(std::size_t i = 0; i < curv.size(); ++i) abs_k[i] = std::abs(curv[i].k_max);
-  const Curvature_classes classes = split_curvature_classes(abs_k, area, mean_edge);
   if(classes.flat_everywhere) return std::numeric_limits<double>::infinity();
   if(!classes.split || classes.separation() < 4) return 0;
   return classes.threshold;
+}
+
+// split_curvature_classes() of the faces' |k_max|
+inline Curvature_classes face_curvature_classes(const std::vector<Face_k>& curv, const std::vector<float>& area,
+                                                double mean_edge)
+{
+  std::vector<float> abs_k(curv.size());
+  for(std::size_t i = 0; i < curv.size(); ++i) abs_k[i] = std::abs(curv[i].k_max);
+  return split_curvature_classes(abs_k, area, mean_edge);
 }
 
 // Faces of a clean mesh whose blurred curvature is not below tau though they lie in a
@@ -203,8 +208,8 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   fp.adjacency = Face_adjacency(tm, fim);
   fp.area = face_areas(tm, vpm, fim);
   fp.mean_edge = mean_edge_length(tm, vpm);
-  fp.tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold),
-                            otsu_flatness_threshold(fp.curvature, fp.area, fp.mean_edge));
+  const Curvature_classes classes = face_curvature_classes(fp.curvature, fp.area, fp.mean_edge);
+  fp.tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold), otsu_flatness_threshold(classes));
   fp.min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * fp.mean_edge * fp.mean_edge);
   const Exactly_flat exact = fp.tau > 0 && std::isfinite(fp.tau) ? exactly_flat_faces(tm, vpm, fim, fp.adjacency, fp.curvature, fp.tau)
                                                                   : Exactly_flat();
@@ -214,12 +219,10 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
     const Face_geometry<TriangleMesh, VertexPointMap> geometry(tm, vpm);
     // on a clean mesh the planes and the blends lie orders of magnitude apart (130 to 630
     // times on our parts), on a noisy one ten times (see curvature_classes.h)
-    std::vector<float> abs_k(fp.curvature.size());
-    for(std::size_t i = 0; i < abs_k.size(); ++i) abs_k[i] = std::abs(fp.curvature[i].k_max);
-    const bool clean = split_curvature_classes(abs_k, fp.area, fp.mean_edge).separation() >= clean_mesh_separation;
+    const bool clean = classes.separation() >= clean_mesh_separation;
     const double band = clean ? wall_curvature_band : noisy_wall_curvature_band;
     const double cap = wall_curvature_cap(fp.curvature, fp.area, fp.tau, band);
-    std::vector<Vec3> normal(fp.curvature.size()); // of the faces a wall can have
+    std::vector<Vec3f> normal(fp.curvature.size()); // of the faces a wall can have
     for(auto f : faces(tm))
     {
       const double k = std::abs(fp.curvature[get(fim, f)].k_max);
@@ -266,8 +269,8 @@ double default_flatness_threshold(const TriangleMesh& tm, const NamedParameters&
                                     get_const_property_map(CGAL::vertex_point, tm));
   internal::check_input_mesh(tm, vpm, "default_flatness_threshold");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  return internal::otsu_flatness_threshold(internal::face_curvatures_of<internal::Face_k>(tm, np), internal::face_areas(tm, vpm, fim),
-                                           internal::mean_edge_length(tm, vpm));
+  return internal::otsu_flatness_threshold(internal::face_curvature_classes(internal::face_curvatures_of<internal::Face_k>(tm, np),
+                                                                          internal::face_areas(tm, vpm, fim), internal::mean_edge_length(tm, vpm)));
 }
 
 /*!

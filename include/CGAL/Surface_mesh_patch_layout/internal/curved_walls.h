@@ -71,7 +71,7 @@ inline double wall_curvature_cap(const std::vector<Face_k>& curv, const std::vec
 // curved. `cap` is wall_curvature_cap(); `normal` holds the unit normal of every face
 // with |k_max| in [tau, cap), by face index.
 inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std::vector<float>& area,
-                                      const std::vector<Vec3>& normal, const Face_adjacency& adjacency, double tau,
+                                      const std::vector<Vec3f>& normal, const Face_adjacency& adjacency, double tau,
                                       double band, double cap, double mean_edge)
 {
   Curved_walls out;
@@ -102,7 +102,7 @@ inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std
       stack.pop_back();
       component.push_back(i);
       a += area[i];
-      normal_sum += normal[i] * double(area[i]);
+      normal_sum += Vec3(normal[i]) * double(area[i]);
       for(const Face_adjacency::Index j : adjacency[i])
         if(j != Face_adjacency::none && !reached[j] && cylindrical(j) && abs_k(j) < k1) { reached[j] = 1; stack.push_back(j); }
     }
