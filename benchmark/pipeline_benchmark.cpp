@@ -4,7 +4,7 @@
 // Times each stage of the pipeline on CAD parts, one benchmark per stage and part, and
 // in the same run the CGAL peers on the same meshes (benchmark/peers.h): jet-fitting
 // curvatures, VSA with as many proxies as B-rep surfaces (NAME.gt beside the part, else
-// 26) and plane region growing.
+// 26), plane region growing, the segmentation by sharp edges and Efficient RANSAC.
 //
 //   pipeline_benchmark [--part=FILE.off ...] [--no-peers] [--benchmark_...]
 //
@@ -15,9 +15,10 @@
 // the Surface_mesh (memory_ratio). A summary table with the ratios to the peers follows
 // Google Benchmark's output. Single-threaded unless a stage is given Parallel_tag.
 
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
-#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/spatial_order.h>
@@ -167,7 +168,7 @@ std::unique_ptr<Part> load(const std::string& path)
       if(p->initial[f] == r) p->graph.regions[r].initial_faces.push_back(f);
   p->curves = PL::smooth_feature_curves(p->mesh, p->graph, CGAL::parameters::face_curvature_map(fmap(*p)));
   p->layout = PL::compute_patch_layout(p->mesh, p->graph, p->curves,
-                                       CGAL::parameters::face_curvature_map(fmap(*p)).face_region_map(rmap(p->region, p->mesh)));
+                                       CGAL::parameters::face_curvature_map(fmap(*p)));
   return p;
 }
 
@@ -180,13 +181,20 @@ void whole_pipeline(Mesh& m)
   PL::estimate_face_principal_curvatures(m, fcm);
   std::vector<std::size_t> r(m.number_of_faces());
   auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm));
-  auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm).face_region_map(rmap(r, m)));
+  auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm));
   std::vector<PL::Principal_curvatures<K>>().swap(curvature); // the cut needs no curvatures
   auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
   auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
   auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
   PL::split_along_patch_layout(m, g, layout, patch, type, source);
   benchmark::DoNotOptimize(m.number_of_faces());
+}
+
+double mean_edge_length(const Mesh& m)
+{
+  double h = 0;
+  for(auto e : m.edges()) h += std::sqrt(CGAL::squared_distance(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e)))));
+  return h / double(m.number_of_edges());
 }
 
 // with_memory: also measure the peak heap of one extra run (every stage does: where the
@@ -249,7 +257,8 @@ public:
   {
     std::printf("\n| part | whole pipeline (us/tri) | memory / mesh | in spatial order (us/tri) | spatial sort (us/tri) | "
                 "jet fitting (us/tri, x pipeline) | VSA (us/tri, x pipeline) | "
-                "plane region growing (us/tri, x pipeline) |\n|---|---|---|---|---|---|---|---|\n");
+                "plane region growing (us/tri, x pipeline) | sharp edges (us/tri, x pipeline) | "
+                "Efficient RANSAC (us/tri, x pipeline) |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for(const auto& part : by_part)
     {
       auto get = [&](const char* stage) { auto it = part.second.find(stage); return it == part.second.end() ? Result() : it->second; };
@@ -262,10 +271,11 @@ public:
         else std::snprintf(buf, sizeof buf, "-");
         return std::string(buf);
       };
-      std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %s | %s | %s |\n", part.first.c_str(), ours.ns_per_triangle * 1e-3,
+      std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %s | %s | %s | %s | %s |\n", part.first.c_str(), ours.ns_per_triangle * 1e-3,
                   ours.memory_ratio, get("all_whole_pipeline_spatial_order").ns_per_triangle * 1e-3,
                   get("0_sort_polygon_soup_spatially").ns_per_triangle * 1e-3,
-                  peer("peer_jet_fitting_curvatures").c_str(), peer("peer_vsa").c_str(), peer("peer_plane_region_growing").c_str());
+                  peer("peer_jet_fitting_curvatures").c_str(), peer("peer_vsa").c_str(), peer("peer_plane_region_growing").c_str(),
+                  peer("peer_sharp_edges_segmentation").c_str(), peer("peer_efficient_ransac").c_str());
     }
   }
 };
@@ -318,7 +328,7 @@ int main(int argc, char** argv)
     });
     register_stage("6_patch_layout", p, [](Part& q) {
       auto layout = PL::compute_patch_layout(q.mesh, q.graph, q.curves,
-                                             CGAL::parameters::face_curvature_map(fmap(q)).face_region_map(rmap(q.region, q.mesh)));
+                                             CGAL::parameters::face_curvature_map(fmap(q)));
       benchmark::DoNotOptimize(layout.curves.data());
     });
     const auto fresh_copy = [](Part& q) { q.work = q.mesh; };
@@ -355,9 +365,15 @@ int main(int argc, char** argv)
       benchmark::DoNotOptimize(proxy.data());
     }, true);
     register_stage("peer_plane_region_growing", p, [](Part& q) {
-      double h = 0;
-      for(auto e : q.mesh.edges()) h += std::sqrt(CGAL::squared_distance(q.mesh.point(q.mesh.source(q.mesh.halfedge(e))), q.mesh.point(q.mesh.target(q.mesh.halfedge(e)))));
-      auto label = peers::plane_region_growing_partition(q.mesh, h / double(q.mesh.number_of_edges()));
+      auto label = peers::plane_region_growing_partition(q.mesh, mean_edge_length(q.mesh));
+      benchmark::DoNotOptimize(label.data());
+    }, true);
+    register_stage("peer_sharp_edges_segmentation", p, [](Part& q) {
+      auto label = peers::sharp_edges_partition(q.mesh);
+      benchmark::DoNotOptimize(label.data());
+    }, true);
+    register_stage("peer_efficient_ransac", p, [](Part& q) {
+      auto label = peers::efficient_ransac_partition(q.mesh, mean_edge_length(q.mesh));
       benchmark::DoNotOptimize(label.data());
     }, true);
   }

@@ -12,8 +12,12 @@
 // IoU and centroid, to find it in a picture.
 //
 // Methods: our patch layout (defaults, mesh cut along the layout), and the CGAL peers
-// scored the same way as patch partitions: VSA with as many proxies as the part has B-rep
-// surfaces, and plane region growing (benchmark/peers.h). Columns: B-rep surfaces by
+// scored the same way as patch partitions (benchmark/peers.h): VSA with as many proxies as
+// the part has B-rep surfaces, plane region growing, the segmentation by sharp edges at 1
+// degree, and Efficient RANSAC on the faces. After each part, the method that matched the
+// most surfaces; at the end, per method, the surfaces matched over all parts and the parts
+// where it matched the most (ties count for each). Class 3 in the ground truth (another
+// primary face, as in the labels of real parts) is scored as a face (class 0). Columns: B-rep surfaces by
 // class (planes/fillets/node blends) against patches (by type for ours); share of the
 // area whose patch type is the B-rep class (ours only: the peers give no types); B-rep
 // surfaces matched one to one by a patch with IoU > 0.8; mean and 95th percentile
@@ -23,7 +27,8 @@
 #include "brep_scoring.h"
 #include "peers.h"
 
-#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -62,7 +67,7 @@ bool load(const std::string& base, Part& p)
   if(!CGAL::IO::read_polygon_mesh(base + ".off", p.mesh) || p.mesh.is_empty()) return false;
   std::ifstream is(base + ".gt");
   int s, c;
-  while(is >> s >> c) { p.surface.push_back(s); p.cls.push_back(c); }
+  while(is >> s >> c) { p.surface.push_back(s); p.cls.push_back(c == 3 ? 0 : c); }
   if(p.surface.size() != p.mesh.number_of_faces()) return false;
   std::map<int, int> class_of;
   for(std::size_t i = 0; i < p.surface.size(); ++i) class_of[p.surface[i]] = p.cls[i];
@@ -76,9 +81,38 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Surfaces matched per method: on the part being scored, and over all parts.
+struct Tally
+{
+  std::vector<std::pair<std::string, std::size_t>> part;      // (method, matched) on this part
+  std::map<std::string, std::array<std::size_t, 3>> total;     // method: matched, surfaces, parts where best
+  std::vector<std::string> order;                              // methods in the order first seen
+  void add(const std::string& method, std::size_t matched, std::size_t surfaces)
+  {
+    part.emplace_back(method, matched);
+    if(!total.count(method)) order.push_back(method);
+    auto& t = total[method];
+    t[0] += matched;
+    t[1] += surfaces;
+  }
+  // the methods that matched the most on this part, and a new part
+  std::string close_part()
+  {
+    std::size_t best = 0;
+    for(const auto& m : part) best = (std::max)(best, m.second);
+    std::string names;
+    for(const auto& m : part)
+      if(m.second == best) { names += (names.empty() ? "" : ", ") + m.first; ++total[m.first][2]; }
+    part.clear();
+    return names + " (" + std::to_string(best) + ")";
+  }
+};
+Tally tally;
+
 void print_row(const std::string& name, const char* method, const Part& p, const std::string& patches,
                const scoring::Partition_score& s, double seconds)
 {
+  tally.add(method, s.matched, s.surfaces);
   char share[32] = "-";
   if(std::isfinite(s.type_share)) std::snprintf(share, sizeof share, "%.1f %%", 100 * s.type_share);
   std::printf("| %s | %s | %zu | %zu/%zu/%zu | %s | %s | %zu/%zu | %.2f / %.2f | %.2f |\n", name.c_str(), method,
@@ -122,7 +156,7 @@ void score_ours(const std::string& name, const Part& p, bool details, double tau
   const auto region_map = boost::make_iterator_property_map(region.begin(), get(boost::face_index, m));
   const auto graph = tau > 0 ? PL::compute_feature_graph(m, region_map, CGAL::parameters::flatness_threshold(tau))
                              : PL::compute_feature_graph(m, region_map);
-  const auto layout = PL::compute_patch_layout(m, graph, CGAL::parameters::face_region_map(region_map));
+  const auto layout = PL::compute_patch_layout(m, graph);
   auto patch = m.add_property_map<face_descriptor, std::size_t>("f:patch").first;
   auto type = m.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
   auto source = m.add_property_map<face_descriptor, std::size_t>("f:source").first;
@@ -180,12 +214,29 @@ int main(int argc, char** argv)
     try { score_ours(n, p, details, tau); }
     catch(const std::exception& e) { std::printf("| %s | patch layout | error: %s |\n", n.c_str(), e.what()); status = 1; }
     if(!peers) continue;
+    const double h = scoring::mean_edge_length(p.mesh);
     auto start = std::chrono::steady_clock::now();
     const auto vsa = peers::vsa_partition(p.mesh, p.surfaces);
     score_peer(n, "VSA", p, vsa, seconds_since(start));
     start = std::chrono::steady_clock::now();
-    const auto planes = peers::plane_region_growing_partition(p.mesh, scoring::mean_edge_length(p.mesh));
+    const auto planes = peers::plane_region_growing_partition(p.mesh, h);
     score_peer(n, "plane region growing", p, planes, seconds_since(start));
+    start = std::chrono::steady_clock::now();
+    const auto sharp = peers::sharp_edges_partition(p.mesh);
+    score_peer(n, "sharp edges 1 deg", p, sharp, seconds_since(start));
+    start = std::chrono::steady_clock::now();
+    const auto ransac = peers::efficient_ransac_partition(p.mesh, h);
+    score_peer(n, "Efficient RANSAC", p, ransac, seconds_since(start));
+    std::printf("| %s | most surfaces matched: %s | | | | | | | |\n", n.c_str(), tally.close_part().c_str());
+  }
+  if(peers)
+  {
+    std::printf("\n| method | surfaces matched, all parts | parts where it matched the most |\n|---|---|---|\n");
+    for(const std::string& m : tally.order)
+    {
+      const auto& t = tally.total[m];
+      std::printf("| %s | %zu of %zu | %zu of %zu |\n", m.c_str(), t[0], t[1], t[2], names.size());
+    }
   }
   return status;
 }

@@ -9,8 +9,9 @@
 
 #include "read_input.h"
 
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
-#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
 #include <cstdint>

@@ -4,6 +4,8 @@
 #   scripts/run.sh demo   runs the patch_layout tool on the part shipped in data/
 #   scripts/run.sh test   runs the whole test suite through ctest
 #   scripts/run.sh sanitize  builds the tests and the tool with ASan + UBSan (build-sanitize/) and runs them
+#   scripts/run.sh cgal6 TARBALL  unpacks CGAL 6.x's release TARBALL (e.g. ../shared/cgal/cgal-6.1.1.tar.xz),
+#                            builds the tests and examples against it (build-cgal6/) and runs them
 # Idempotent: packages already installed and an up-to-date build are not redone.
 set -euo pipefail
 
@@ -49,8 +51,22 @@ case "$mode" in
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir "$san" --output-on-failure -j "$jobs"
     ;;
+  cgal6)
+    tarball="${2:?usage: scripts/run.sh cgal6 CGAL-6.x.tar.xz}"
+    cgal6="${SMPL_CGAL6_BUILD_DIR:-$root/build-cgal6}"
+    mkdir -p "$cgal6/cgal"
+    tar -xJf "$tarball" -C "$cgal6/cgal"
+    cgal_dir="$(dirname "$(find "$cgal6/cgal" -maxdepth 2 -name CGALConfig.cmake | head -n 1)")"
+    [ -f "$cgal_dir/CGALConfig.cmake" ] || { echo "no CGALConfig.cmake in $tarball" >&2; exit 1; }
+    cmake -S "$root" -B "$cgal6" -DCMAKE_BUILD_TYPE=Release -DCGAL_DIR="$cgal_dir" -DSMPL_BUILD_BENCHMARKS=OFF \
+      > "$cgal6.configure.log" 2>&1 || { cat "$cgal6.configure.log"; exit 1; }
+    grep -q "Surface_mesh_patch_layout: CGAL 6\." "$cgal6.configure.log" \
+      || { echo "the build did not pick up CGAL 6 from $cgal_dir" >&2; exit 1; }
+    cmake --build "$cgal6" -j "$jobs"
+    ctest --test-dir "$cgal6" --output-on-failure -j "$jobs"
+    ;;
   *)
-    echo "usage: scripts/run.sh [demo|test|sanitize]" >&2
+    echo "usage: scripts/run.sh [demo|test|sanitize|cgal6 TARBALL]" >&2
     exit 2
     ;;
 esac

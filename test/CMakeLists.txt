@@ -9,11 +9,12 @@ add_executable(smpl_tests
   test_straightest_geodesic.cpp
   test_patch_layout.cpp
   test_split_along_patch_layout.cpp
-  test_unusual_input.cpp)
+  test_unusual_input.cpp
+  test_polyhedron.cpp)
 target_include_directories(smpl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smpl_tests PRIVATE CGAL::Surface_mesh_patch_layout GTest::gtest GTest::gtest_main)
 target_compile_definitions(smpl_tests PRIVATE SMPL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-gtest_discover_tests(smpl_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(smpl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # The command-line tool, run as a user runs it.
 if(SMPL_BUILD_EXAMPLES)
@@ -33,4 +34,17 @@ if(SMPL_BUILD_EXAMPLES)
   add_test(NAME example_layout_from_user_graph COMMAND layout_from_user_graph ${PROJECT_SOURCE_DIR}/data/demo_box.off)
   set_tests_properties(example_layout_from_user_graph PROPERTIES PASS_REGULAR_EXPRESSION
     "user graph: 6 regions, 12 edges, 8 nodes.*6 face patches, 12 fillets, 8 node patches.* 0 curve pieces not inserted")
+endif()
+
+# A project of a CGAL user's consumes the package: from an install prefix with
+# find_package(), and as a subdirectory (which builds no tests, examples or benchmarks).
+# Each builds one small program (the feature graph of demo_box: 6 regions, 12 edges, 8 nodes).
+if(NOT SMPL_SANITIZE)
+  foreach(mode find_package subdirectory)
+    add_test(NAME consumer_${mode}
+             COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
+                     -DMODE=${mode} -DCGAL_DIR=${CGAL_DIR} -DMESH=${PROJECT_SOURCE_DIR}/data/demo_box.off
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
+    set_tests_properties(consumer_${mode} PROPERTIES PASS_REGULAR_EXPRESSION "6 regions, 12 feature edges, 8 nodes" TIMEOUT 900)
+  endforeach()
 endif()

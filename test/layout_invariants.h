@@ -10,7 +10,7 @@
 #define SMPL_TEST_LAYOUT_INVARIANTS_H
 
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

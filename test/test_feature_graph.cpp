@@ -4,11 +4,15 @@
 
 #include "analytic_surfaces.h"
 #include "cad_parts.h"
+#include "pipeline_run.h"
 
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/generators.h>
+
+#include "test_names.h"
 
 #include <gtest/gtest.h>
 
@@ -29,20 +33,7 @@ typedef PL::Feature_graph<Mesh> Graph;
 
 namespace {
 
-struct Result
-{
-  Graph graph;
-  std::vector<std::size_t> region; // by face index
-};
-
-Result run(const Mesh& m)
-{
-  Result r;
-  r.region.assign(m.number_of_faces(), PL::no_region);
-  auto map = boost::make_iterator_property_map(r.region.begin(), get(boost::face_index, m));
-  r.graph = PL::compute_feature_graph(m, map);
-  return r;
-}
+typedef cad::Pipeline_run Result;
 
 // Every face in exactly one region, regions connected, edges separating their regions
 // and running from node to node, nodes where three regions meet or on the border,
@@ -201,7 +192,7 @@ class FeatureGraphOnPart : public ::testing::TestWithParam<const char*> {};
 TEST_P(FeatureGraphOnPart, MatchesBrepWithDefaults)
 {
   const cad::Part p = cad::load(GetParam());
-  const Result r = run(p.mesh);
+  const Result r = cad::feature_graph_of(p.mesh);
   expect_invariants(p.mesh, r);
   expect_matches_brep(p, r);
 }
@@ -210,7 +201,7 @@ TEST_P(FeatureGraphOnPart, MatchesBrepWithDefaults)
 #ifndef SMPL_FEATURE_GRAPH_PARTS
 #define SMPL_FEATURE_GRAPH_PARTS "small_box", "small_box_noisy", "small_bracket", "small_slot", "small_tapered", "demo_box"
 #endif
-INSTANTIATE_TEST_SUITE_P(Parts, FeatureGraphOnPart, ::testing::Values(SMPL_FEATURE_GRAPH_PARTS));
+INSTANTIATE_TEST_SUITE_P(Parts, FeatureGraphOnPart, ::testing::Values(SMPL_FEATURE_GRAPH_PARTS), test_names::By_parameter());
 
 TEST(FeatureGraph, OpenTrayHasOneRegionPerPlaneAndBorderEdges)
 {
@@ -219,7 +210,7 @@ TEST(FeatureGraph, OpenTrayHasOneRegionPerPlaneAndBorderEdges)
   // blend is either split between its planes' regions or (where the cut leaves a
   // boundary between two regions) an edge that ends on a border node.
   const cad::Part p = cad::load("small_tray");
-  const Result r = run(p.mesh);
+  const Result r = cad::feature_graph_of(p.mesh);
   expect_invariants(p.mesh, r);
   EXPECT_EQ(r.graph.regions.size(), p.count(cad::PLANE));
   EXPECT_GE(r.graph.number_of_feature_edges(), p.count(cad::FILLET));
@@ -253,7 +244,7 @@ TEST(FeatureGraph, CurvedWallOfAHoleIsARegionOfItsOwn)
   for(const auto& sa : area_at_radius) if(wall < 0 || sa.second > area_at_radius[wall]) wall = sa.first;
   ASSERT_GE(wall, 0);
 
-  const Result r = run(p.mesh);
+  const Result r = cad::feature_graph_of(p.mesh);
   expect_invariants(p.mesh, r);
   ASSERT_EQ(r.graph.regions.size(), p.count(cad::PLANE) + 1);
   // the wall's region: the one whose initial faces lie on the wall
@@ -294,13 +285,13 @@ TEST(FeatureGraph, ScaleInvariant)
   for(const char* name : {"small_box", "small_bracket"})
   {
     const cad::Part p = cad::load(name);
-    const Result ref = run(p.mesh);
+    const Result ref = cad::feature_graph_of(p.mesh);
     for(double s : {1000., 0.001})
     {
       Mesh scaled = p.mesh;
       for(vertex_descriptor v : scaled.vertices())
         scaled.point(v) = CGAL::ORIGIN + (scaled.point(v) - CGAL::ORIGIN) * s;
-      const Result r = run(scaled);
+      const Result r = cad::feature_graph_of(scaled);
       EXPECT_EQ(r.graph.regions.size(), ref.graph.regions.size()) << name << " x" << s;
       EXPECT_EQ(r.graph.edges.size(), ref.graph.edges.size()) << name << " x" << s;
       EXPECT_EQ(r.graph.nodes.size(), ref.graph.nodes.size()) << name << " x" << s;
@@ -320,7 +311,7 @@ TEST(FeatureGraph, RobustToAddedNoise)
   std::normal_distribution<double> noise(0, 0.02 * 0.25);
   for(vertex_descriptor v : p.mesh.vertices())
     p.mesh.point(v) = p.mesh.point(v) + K::Vector_3(noise(rng), noise(rng), noise(rng));
-  const Result r = run(p.mesh);
+  const Result r = cad::feature_graph_of(p.mesh);
   expect_invariants(p.mesh, r);
   expect_matches_brep(p, r);
 }
@@ -421,7 +412,7 @@ TEST(RegionGrowing, ComponentWithoutFlatFaceIsOneRegion)
   Mesh sphere = analytic::Sphere().mesh(2000);
   for(vertex_descriptor v : sphere.vertices()) sphere.point(v) = sphere.point(v) + K::Vector_3(10, 0, 0);
   p.mesh.join(sphere);
-  const Result r = run(p.mesh);
+  const Result r = cad::feature_graph_of(p.mesh);
   expect_invariants(p.mesh, r);
   ASSERT_EQ(r.graph.regions.size(), 7u);
   EXPECT_TRUE(r.graph.regions[6].initial_faces.empty());
@@ -432,7 +423,7 @@ TEST(RegionGrowing, ComponentWithoutFlatFaceIsOneRegion)
 TEST(RegionGrowing, NoFlatFaceAtAllGivesOneRegionPerComponent)
 {
   const Mesh torus = analytic::Torus().mesh(5000);
-  const Result r = run(torus);
+  const Result r = cad::feature_graph_of(torus);
   EXPECT_EQ(r.graph.regions.size(), 1u);
   EXPECT_TRUE(r.graph.nodes.empty());
   EXPECT_TRUE(r.graph.edges.empty());

@@ -3,11 +3,15 @@
 // cell boundaries; and the mirrored convolution of the distance function.
 
 #include "cad_parts.h"
+#include "pipeline_run.h"
 
-#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include "test_names.h"
 
 #include <gtest/gtest.h>
 
@@ -29,20 +33,7 @@ typedef PL::Feature_graph<Mesh> Graph;
 
 namespace {
 
-struct Layout_run
-{
-  Graph graph;
-  Layout layout;
-};
-
-Layout_run run(const Mesh& m)
-{
-  Layout_run r;
-  std::vector<std::size_t> region(m.number_of_faces());
-  r.graph = PL::compute_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
-  r.layout = PL::compute_patch_layout(m, r.graph);
-  return r;
-}
+typedef cad::Pipeline_run Layout_run;
 
 double mean_edge_length(const Mesh& m)
 {
@@ -106,7 +97,7 @@ class PatchLayoutOnPart : public ::testing::TestWithParam<const char*> {};
 TEST_P(PatchLayoutOnPart, OneCellPerBrepSurfaceAndOffsetCurvesOnTheTangencyLines)
 {
   const cad::Part p = cad::load(GetParam());
-  const Layout_run r = run(p.mesh);
+  const Layout_run r = cad::layout_of(p.mesh);
   const Layout& L = r.layout;
   EXPECT_EQ(L.number_of_cells(PL::Cell_type::FACE_PATCH), p.count(cad::PLANE));
   EXPECT_EQ(L.number_of_cells(PL::Cell_type::FILLET), p.count(cad::FILLET));
@@ -134,7 +125,7 @@ TEST_P(PatchLayoutOnPart, OneCellPerBrepSurfaceAndOffsetCurvesOnTheTangencyLines
 TEST_P(PatchLayoutOnPart, CellBoundariesCloseAndCurvesMeetAtOffsetNodes)
 {
   const cad::Part p = cad::load(GetParam());
-  const Layout L = run(p.mesh).layout;
+  const Layout L = cad::layout_of(p.mesh).layout;
   const double h = mean_edge_length(p.mesh);
   // every curve ends at its offset nodes
   for(const auto& c : L.curves)
@@ -208,14 +199,14 @@ TEST_P(PatchLayoutOnPart, CellBoundariesCloseAndCurvesMeetAtOffsetNodes)
 #ifndef SMPL_VARIABLE_RADIUS_PART
 #define SMPL_VARIABLE_RADIUS_PART "small_tapered"
 #endif
-INSTANTIATE_TEST_SUITE_P(Parts, PatchLayoutOnPart, ::testing::Values(SMPL_LAYOUT_PARTS));
+INSTANTIATE_TEST_SUITE_P(Parts, PatchLayoutOnPart, ::testing::Values(SMPL_LAYOUT_PARTS), test_names::By_parameter());
 
 TEST(PatchLayout, NodeCurvesFollowTheCornerSpheres)
 {
   // on the box the node blends are spheres: the node curves run along their border with
   // the fillets
   const cad::Part p = cad::load(SMPL_SPHERE_NODES_PART);
-  const Layout L = run(p.mesh).layout;
+  const Layout L = cad::layout_of(p.mesh).layout;
   const double h = mean_edge_length(p.mesh);
   std::vector<K::Segment_3> sphere_borders;
   for(const auto& s : boundaries(p, cad::NODE_BLEND, {cad::FILLET})) sphere_borders.insert(sphere_borders.end(), s.second.begin(), s.second.end());
@@ -237,7 +228,7 @@ TEST(PatchLayout, OffsetDistanceFollowsTheVariableRadius)
   // small_tapered has fillets whose radius goes from 0.12 to 0.35 along them: the
   // distance from the feature curve to the face grows with it
   const cad::Part p = cad::load(SMPL_VARIABLE_RADIUS_PART);
-  const Layout L = run(p.mesh).layout;
+  const Layout L = cad::layout_of(p.mesh).layout;
   double largest_ratio = 1;
   for(const auto& c : L.curves)
   {
@@ -257,7 +248,7 @@ TEST(PatchLayout, OffsetNodesAtTheFaceCornersOfTaperedFillets)
   // change their radius smoothly, slowest at their ends, so their tangency lines bend
   // and a line fitted along the whole fillet misses the corner by more than half an edge.
   const cad::Part p = cad::load(SMPL_VARIABLE_RADIUS_PART);
-  const Layout L = run(p.mesh).layout;
+  const Layout L = cad::layout_of(p.mesh).layout;
   const double h = mean_edge_length(p.mesh);
   std::map<vertex_descriptor, std::set<int>> classes_around;
   for(face_descriptor f : p.mesh.faces())
@@ -291,7 +282,7 @@ TEST(PatchLayout, OffsetNodesAtTheFaceCornersOfANoisyPart)
   std::vector<std::size_t> region(p.mesh.number_of_faces());
   const auto region_map = boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh));
   const Graph graph = PL::compute_feature_graph(p.mesh, region_map);
-  const Layout L = PL::compute_patch_layout(p.mesh, graph, CGAL::parameters::face_region_map(region_map));
+  const Layout L = PL::compute_patch_layout(p.mesh, graph);
   const double h = mean_edge_length(p.mesh);
   // the B-rep plane of each region: the surface of most of its faces
   std::map<std::size_t, std::map<int, std::size_t>> votes;
@@ -321,7 +312,7 @@ TEST(PatchLayout, OffsetNodesAtTheFaceCornersOfANoisyPart)
     ++checked;
   }
   EXPECT_GE(checked, 40u); // 16 nodes of three regions, some merged
-  // now 0.94; 4.1 when any vertex below the threshold counted as flat
+  // within the blur of one node blend: a vertex inside the blend taken for flat is edges off
   EXPECT_LT(worst, 1.5) << "edge lengths from the nearest corner of the region's B-rep plane";
 }
 
@@ -335,7 +326,7 @@ TEST(PatchLayout, OffsetCurvesOfANoisyPartNotBiasedIntoTheFillets)
   // from the node blends: the signed distance to the tangency line of the B-rep, positive
   // in the fillet.
   const cad::Part p = cad::load("fine_noisy_box");
-  const Layout L = run(p.mesh).layout;
+  const Layout L = cad::layout_of(p.mesh).layout;
   const double h = mean_edge_length(p.mesh);
   std::vector<K::Segment_3> tangency_lines;
   for(const auto& s : boundaries(p, cad::PLANE, {cad::FILLET})) tangency_lines.insert(tangency_lines.end(), s.second.begin(), s.second.end());
@@ -355,7 +346,7 @@ TEST(PatchLayout, OffsetCurvesOfANoisyPartNotBiasedIntoTheFillets)
     }
   }
   ASSERT_GT(n, 300u);
-  // now 0.066; 0.132 with the largest value along the ray for the height
+  // a bias of a tenth of an edge shrinks the node patches by several percent of their area
   EXPECT_LT(std::abs(sum / double(n)), 0.1) << "mean signed distance in edge lengths, positive in the fillets";
 }
 
@@ -366,7 +357,7 @@ TEST(PatchLayout, ShallowRidgeOffsetCurvesOnItsTangencyLines)
   // to a third of an edge outside its tangency lines (on average along the curve). Its
   // offset curves must follow them.
   const cad::Part p = cad::load("small_gable");
-  const Layout_run r = run(p.mesh);
+  const Layout_run r = cad::layout_of(p.mesh);
   const double h = mean_edge_length(p.mesh);
   // the planes' normals, from the B-rep faces
   std::map<int, K::Vector_3> normal;
@@ -447,27 +438,25 @@ void expect_same_layout(const Layout& a, const Layout& b)
   }
 }
 
-TEST(PatchLayout, FaceRegionMapGivesTheLayoutOfTheGraph)
+TEST(PatchLayout, GraphWithoutFaceRegionsGivesTheSameLayout)
 {
-  // the regions the feature graph was computed with, given instead of recovered from the
-  // graph: the same layout; a map of other regions is refused
+  // the graph keeps the regions of the faces it was computed with; a graph without them
+  // (assembled by hand) gets them recovered from its edges and initial faces: the same
+  // layout. Labels of the wrong size are refused.
   const cad::Part p = cad::load("small_bracket");
   std::vector<std::size_t> region(p.mesh.number_of_faces());
   const auto region_map = boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh));
   const Graph g = PL::compute_feature_graph(p.mesh, region_map);
+  ASSERT_EQ(g.face_regions, region);
   const auto curves = PL::smooth_feature_curves(p.mesh, g);
-  const Layout recovered = PL::compute_patch_layout(p.mesh, g, curves);
-  const Layout given = PL::compute_patch_layout(p.mesh, g, curves, CGAL::parameters::face_region_map(region_map));
-  expect_same_layout(given, recovered);
-  // two faces of two regions swapped: the sizes of the regions stay right
-  std::vector<std::size_t> other = region;
-  std::swap(other[std::size_t(g.regions[0].initial_faces.front())], other[std::size_t(g.regions[1].initial_faces.front())]);
-  EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, curves, CGAL::parameters::face_region_map(
-                 boost::make_iterator_property_map(other.begin(), get(boost::face_index, p.mesh)))), PL::Invalid_input);
-  std::vector<std::size_t> out_of_range = region;
-  out_of_range[7] = g.regions.size();
-  EXPECT_THROW(PL::compute_patch_layout(p.mesh, g, curves, CGAL::parameters::face_region_map(
-                 boost::make_iterator_property_map(out_of_range.begin(), get(boost::face_index, p.mesh)))), PL::Invalid_input);
+  const Layout own = PL::compute_patch_layout(p.mesh, g, curves);
+  Graph without = g;
+  without.face_regions.clear();
+  const Layout recovered = PL::compute_patch_layout(p.mesh, without, curves);
+  expect_same_layout(own, recovered);
+  Graph wrong_size = g;
+  wrong_size.face_regions.pop_back();
+  EXPECT_THROW(PL::compute_patch_layout(p.mesh, wrong_size, curves), PL::Invalid_input);
 }
 
 TEST(PatchLayout, OffsetNodesSplitWhereFeatureEdgesRunStraightOn)
@@ -477,7 +466,7 @@ TEST(PatchLayout, OffsetNodesSplitWhereFeatureEdgesRunStraightOn)
   // front face's offset node is split in two (paper, figure 7 right), joined by a node
   // curve; at the other corners (90 degrees) it is not
   const cad::Part p = cad::load("flat_gable");
-  const Layout L = run(p.mesh).layout;
+  const Layout L = cad::layout_of(p.mesh).layout;
   std::size_t halves = 0, split_curves = 0;
   for(const auto& o : L.offset_nodes) halves += (o.edge != Layout::none);
   for(const auto& c : L.curves) split_curves += (c.type == PL::Layout_curve_type::NODE && c.edge == Layout::none);
@@ -493,7 +482,7 @@ TEST(PatchLayout, ClearCornerAboveTheSplitAngleIsNotSplit)
   // the face at one point, the corner, and so does the node patch: the offset node is
   // not split, and lies at the corner
   const cad::Part p = cad::load("small_gable");
-  const Layout L = run(p.mesh).layout;
+  const Layout L = cad::layout_of(p.mesh).layout;
   const double h = mean_edge_length(p.mesh);
   for(const auto& o : L.offset_nodes) EXPECT_EQ(o.edge, Layout::none) << "a split offset node";
   // the B-rep corners at the ridge's ends: vertices of a plane and a node blend there

@@ -10,6 +10,8 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/generators.h>
 
+#include "test_names.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -89,7 +91,7 @@ TEST_P(TorusAccuracy, MedianErrorsBelowFivePercentAndFiveDegrees)
   EXPECT_LT(e.d_min_deg, 5.);
 }
 
-INSTANTIATE_TEST_SUITE_P(Sizes, TorusAccuracy, ::testing::Values(20000, 100000));
+INSTANTIATE_TEST_SUITE_P(Sizes, TorusAccuracy, ::testing::Values(20000, 100000), test_names::By_parameter());
 
 TEST(PrincipalCurvatures, CylinderAwayFromBorder)
 {

@@ -4,6 +4,8 @@
 #include "analytic_surfaces.h"
 #include "cad_parts.h"
 
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -11,6 +13,8 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+
+#include "test_names.h"
 
 #include <gtest/gtest.h>
 
@@ -222,7 +226,7 @@ TEST_P(SmoothedCurvesOnPart, StayInTheirFilletAlongItsAxis)
 #ifndef SMPL_NOISY_PART
 #define SMPL_NOISY_PART "small_box_noisy"
 #endif
-INSTANTIATE_TEST_SUITE_P(Parts, SmoothedCurvesOnPart, ::testing::Values(SMPL_SMOOTHING_PARTS));
+INSTANTIATE_TEST_SUITE_P(Parts, SmoothedCurvesOnPart, ::testing::Values(SMPL_SMOOTHING_PARTS), test_names::By_parameter());
 
 TEST(SmoothedCurves, NoisyPartWithinFiveDegrees)
 {

@@ -6,8 +6,9 @@
 #include "cad_parts.h"
 #include "layout_invariants.h"
 
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
-#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/spatial_order.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
@@ -17,6 +18,8 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include "test_names.h"
 
 #include <gtest/gtest.h>
 
@@ -183,7 +186,7 @@ TEST_P(CellsOnPart, MatchTheBrepSurfacesOneToOne)
   EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Parts, CellsOnPart, ::testing::Values(SMPL_CELL_PARTS));
+INSTANTIATE_TEST_SUITE_P(Parts, CellsOnPart, ::testing::Values(SMPL_CELL_PARTS), test_names::By_parameter());
 
 // Where fillets of different radii meet (or one tapers), the corners of a fillet's two
 // faces lie at different places along it and the B-rep node blend reaches along the
@@ -195,10 +198,8 @@ INSTANTIATE_TEST_SUITE_P(Parts, CellsOnPart, ::testing::Values(SMPL_CELL_PARTS))
 TEST(SplitAlongPatchLayout, NodePatchesWhereFilletsOfDifferentRadiiMeet)
 {
   struct Bar { const char* part; double mean, min; };
-  // node blends' mean / least IoU now: 0.862 / 0.740, 0.863 / 0.705 and 0.854 / 0.736;
-  // with node curves through the nearer corners: 0.683 / 0.534 and 0.848 / 0.693; with
-  // the angles of coarse_tapered's top corners from the upright fillets' curves at their
-  // middle (162 degrees, not 90: split): 0.822 / 0.573, an upright fillet at 0.79
+  // the bars: node curves through the nearer corners cut a node blend short by a third of
+  // its area, far below the least IoU asked here
   for(const Bar& bar : {Bar{"mixed_radii_box", 0.85, 0.7}, Bar{"small_tapered", 0.85, 0.7}, Bar{"coarse_tapered", 0.84, 0.7}})
   {
     const cad::Part p = cad::load(bar.part);
@@ -256,7 +257,7 @@ TEST_P(HoleWall, IsAFacePatchAndItsRimsFillets)
   EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(Parts, HoleWall, ::testing::Values(std::make_pair("holed_plate", 0.97), std::make_pair("holed_plate_noisy", 0.95)));
+INSTANTIATE_TEST_SUITE_P(Parts, HoleWall, ::testing::Values(std::make_pair("holed_plate", 0.97), std::make_pair("holed_plate_noisy", 0.95)), test_names::By_parameter());
 
 // the noisy boxes (noise of 8 and 9 % of an edge, fillets four and seven edges wide): a
 // lower bar for the type share (the boundaries jitter with the noise), but every surface

@@ -5,16 +5,21 @@
 #include "analytic_surfaces.h"
 #include "brep_scoring.h"
 #include "cad_parts.h"
+#include "pipeline_run.h"
 #include "layout_invariants.h"
 
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
-#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
+
+#include "test_names.h"
 
 #include <gtest/gtest.h>
 
@@ -37,27 +42,12 @@ typedef Mesh::Vertex_index vertex_descriptor;
 
 namespace {
 
-struct Result
-{
-  PL::Feature_graph<Mesh> graph;
-  PL::Patch_layout<Mesh, K::FT> layout;
-  std::size_t cells(PL::Cell_type t) const { return layout.number_of_cells(t); }
-};
-
-template <class NP = CGAL::parameters::Default_named_parameters>
-Result run(const Mesh& m, const NP& np = CGAL::parameters::default_values())
-{
-  Result r;
-  std::vector<std::size_t> region(m.number_of_faces());
-  r.graph = PL::compute_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)), np);
-  r.layout = PL::compute_patch_layout(m, r.graph);
-  return r;
-}
+typedef cad::Pipeline_run Result;
 
 // The message of the Invalid_input that running the pipeline on m throws ("" if none).
 std::string invalid_input_message(const Mesh& m)
 {
-  try { run(m); }
+  try { cad::layout_of(m); }
   catch(const PL::Invalid_input& e) { return e.what(); }
   return "";
 }
@@ -173,7 +163,7 @@ TEST(BadInput, ExtremeScalesGiveTheSameLayout)
   {
     Mesh m = p.mesh;
     for(vertex_descriptor v : m.vertices()) m.point(v) = K::Point_3(m.point(v).x() * scale, m.point(v).y() * scale, m.point(v).z() * scale);
-    const Result r = run(m);
+    const Result r = cad::layout_of(m);
     const std::string what = "scale " + std::to_string(scale);
     expect_counts(r, 6, 12, 8, what);
     EXPECT_EQ(r.layout.cells.size(), 26u) << what;
@@ -190,7 +180,7 @@ TEST(UnusualInput, SeveralConnectedComponentsAreEachLaidOut)
   Mesh moved = p.mesh;
   for(vertex_descriptor v : moved.vertices()) moved.point(v) = moved.point(v) + K::Vector_3(10, 0, 0);
   CGAL::copy_face_graph(moved, m);
-  const Result r = run(m);
+  const Result r = cad::layout_of(m);
   expect_counts(r, 12, 24, 16, "two boxes");
   EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 12u);
   EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 24u);
@@ -202,7 +192,7 @@ TEST(UnusualInput, FaceWithAHole)
 {
   // a plate with a pocket: the top face has an outer and an inner boundary
   const cad::Part p = cad::load("small_pocket");
-  const Result r = run(p.mesh);
+  const Result r = cad::layout_of(p.mesh);
   expect_counts(r, 11, 24, 16, "pocket");
   std::size_t with_hole = 0;
   for(const auto& region : r.graph.regions) if(region.boundary_cycles.size() == 2) ++with_hole;
@@ -310,7 +300,7 @@ TEST(UnusualInput, ShortRidgeKeepsTheCornersOfItsFaces)
   // own corner at each end of the ridge, the ridge's length apart; at each eave corner
   // four faces meet at one vertex of the B-rep, one node of four regions.
   const cad::Part p = cad::load("small_hip_roof");
-  const Result r = run(p.mesh);
+  const Result r = cad::layout_of(p.mesh);
   EXPECT_EQ(r.graph.regions.size(), 9u);
   std::size_t four_region_nodes = 0;
   for(const auto& n : r.graph.nodes) if(n.regions.size() == 4) ++four_region_nodes;
@@ -362,7 +352,7 @@ TEST(UnusualInput, NodesWhoseOffsetNodesCoincide)
   // point at the resolution of the mesh, and so are their offset nodes in the two long
   // faces (paper, figure 9); the ridge fillet and its two node blends make one node patch.
   const cad::Part p = cad::load("short_ridge_roof");
-  const Result r = run(p.mesh);
+  const Result r = cad::layout_of(p.mesh);
   EXPECT_EQ(r.graph.regions.size(), 9u);
   ASSERT_EQ(ridge_nodes(p.mesh, r).size(), 2u);
   EXPECT_GE(offset_nodes_of_two_nodes(r), 2u) << "offset nodes shared by the node curves of the ridge's two nodes";
@@ -394,7 +384,7 @@ TEST(UnusualInput, TinyEdgeBetweenTwoNodesIsOneNodePatch)
   // noise; it gets no fillet, the offset nodes of its two nodes are one on both sides,
   // and the two nodes have one node patch (SplitAlongPatchLayout matches every surface).
   const cad::Part p = cad::load("steep_hip_roof");
-  const Result r = run(p.mesh);
+  const Result r = cad::layout_of(p.mesh);
   const double h = 0.075; // the mesh size
   std::size_t tiny = 0;
   for(std::size_t e = 0; e < r.graph.edges.size(); ++e)
@@ -436,7 +426,7 @@ TEST(UnusualInput, PlaneStripsTwoEdgesWideAreFacePatches)
   EXPECT_EQ(regions_of_plane.size(), p.count(cad::PLANE));
   for(const auto& plane : regions_of_plane) EXPECT_EQ(plane.second.size(), 1u) << "B-rep plane " << plane.first;
   // and each plane is a face patch
-  const Result r = run(p.mesh);
+  const Result r = cad::layout_of(p.mesh);
   const Labels l = label(p, r);
   EXPECT_GE(type_share(p, l), 0.97);
   expect_planes_matched(p, l);
@@ -445,7 +435,7 @@ TEST(UnusualInput, PlaneStripsTwoEdgesWideAreFacePatches)
 TEST(UnusualInput, SharpEdgesWithoutFillets)
 {
   const cad::Part p = cad::load("small_sharp_box");
-  const Result r = run(p.mesh);
+  const Result r = cad::layout_of(p.mesh);
   expect_counts(r, 6, 12, 8, "sharp box");
   EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 6u);
   invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "sharp box");
@@ -457,7 +447,7 @@ TEST(UnusualInput, NoFlatFaceIsOnePatch)
   for(const auto& named : {std::make_pair(std::string("sphere"), analytic::Sphere().mesh(20000)),
                            std::make_pair(std::string("torus"), analytic::Torus().mesh(20000))})
   {
-    const Result r = run(named.second);
+    const Result r = cad::layout_of(named.second);
     expect_counts(r, 1, 0, 0, named.first);
     EXPECT_EQ(r.layout.cells.size(), 1u) << named.first;
     invariants::expect_layout_invariants(named.second, r.graph, r.layout, named.first);
@@ -485,7 +475,7 @@ TEST(UnusualInput, FlatEverywhereIsOnePatchInsideItsBorder)
       m.add_face(a, b, c);
       m.add_face(a, c, d);
     }
-  const Result r = run(m);
+  const Result r = cad::layout_of(m);
   expect_counts(r, 1, 0, 0, "square");
   EXPECT_EQ(r.layout.cells.size(), 1u);
   invariants::expect_layout_invariants(m, r.graph, r.layout, "square");
@@ -496,7 +486,7 @@ TEST(UnusualInput, VeryCoarseMeshStillGetsAValidLayout)
   // two triangles across a fillet: too coarse to tell the side faces from the fillets
   // (the layout merges them), but the layout is valid
   const cad::Part p = cad::load("coarse_box");
-  const Result r = run(p.mesh);
+  const Result r = cad::layout_of(p.mesh);
   EXPECT_GE(r.graph.regions.size(), 2u);
   invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "coarse box");
 }
@@ -505,7 +495,7 @@ TEST(UnusualInput, ThinPlateShortEdges)
 {
   // side faces three fillet radii high: short vertical feature edges between close nodes
   const cad::Part p = cad::load("thin_plate");
-  const Result r = run(p.mesh);
+  const Result r = cad::layout_of(p.mesh);
   expect_counts(r, 6, 12, 8, "thin plate");
   invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "thin plate");
 }
@@ -517,7 +507,7 @@ TEST(UnusualInput, FeatureEdgesThatAreClosedLoops)
   // wall detection, or with a tau below that curvature, the side joins the flat faces:
   // one loop between them; with tau above it, it is a face again.
   const cad::Part p = cad::load("small_disc");
-  const Result defaults = run(p.mesh);
+  const Result defaults = cad::layout_of(p.mesh);
   EXPECT_EQ(defaults.graph.nodes.size(), 0u);
   EXPECT_EQ(defaults.graph.regions.size(), 3u);
   EXPECT_EQ(defaults.graph.number_of_feature_edges(), 2u);
@@ -525,13 +515,13 @@ TEST(UnusualInput, FeatureEdgesThatAreClosedLoops)
   EXPECT_EQ(defaults.cells(PL::Cell_type::FACE_PATCH), 3u);
   EXPECT_EQ(defaults.cells(PL::Cell_type::FILLET), 2u);
   invariants::expect_layout_invariants(p.mesh, defaults.graph, defaults.layout, "disc");
-  const Result no_walls = run(p.mesh, CGAL::parameters::detect_curved_walls(false));
+  const Result no_walls = cad::layout_of(p.mesh, CGAL::parameters::detect_curved_walls(false));
   EXPECT_EQ(no_walls.graph.nodes.size(), 0u);
   EXPECT_EQ(no_walls.graph.regions.size(), 2u);
   ASSERT_GE(no_walls.graph.number_of_feature_edges(), 1u);
   for(const auto& e : no_walls.graph.edges) EXPECT_TRUE(e.is_closed());
   invariants::expect_layout_invariants(p.mesh, no_walls.graph, no_walls.layout, "disc without walls");
-  const Result r = run(p.mesh, CGAL::parameters::flatness_threshold(1.0));
+  const Result r = cad::layout_of(p.mesh, CGAL::parameters::flatness_threshold(1.0));
   expect_counts(r, 3, 2, 0, "disc, tau 1");
   EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 3u);
   EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 2u);
@@ -584,6 +574,8 @@ struct Noisy_case
   std::size_t cells;
 };
 
+std::string name_of(const Noisy_case& c) { return test_names::identifier(c.part); }
+
 class NoisyPart : public ::testing::TestWithParam<std::tuple<Noisy_case, double>> {};
 
 TEST_P(NoisyPart, KeepsTheSameCells)
@@ -595,8 +587,8 @@ TEST_P(NoisyPart, KeepsTheSameCells)
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0., sigma);
   for(vertex_descriptor v : m.vertices()) m.point(v) = m.point(v) + K::Vector_3(noise(rng), noise(rng), noise(rng));
-  const Result r = run(m);
-  const Result clean = run(p.mesh);
+  const Result r = cad::layout_of(m);
+  const Result clean = cad::layout_of(p.mesh);
   EXPECT_EQ(r.layout.cells.size(), c.cells);
   EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), clean.cells(PL::Cell_type::FACE_PATCH));
   EXPECT_EQ(r.cells(PL::Cell_type::FILLET), clean.cells(PL::Cell_type::FILLET));
@@ -606,9 +598,9 @@ TEST_P(NoisyPart, KeepsTheSameCells)
 
 INSTANTIATE_TEST_SUITE_P(Levels, NoisyPart,
                          ::testing::Combine(::testing::Values(Noisy_case{"small_box", 0.4, 26}, Noisy_case{"small_bracket", 0.25, 38}),
-                                            ::testing::Values(0.005, 0.01, 0.02)));
+                                            ::testing::Values(0.005, 0.01, 0.02)), test_names::By_parameter());
 // The development parts are meshed twice as finely for their fillet radius: 2 % of the
 // radius there is 4 % here, relative to the edge length (where the curvature noise comes
 // from); this needs the larger curvature radius the estimation picks on noisy meshes.
 INSTANTIATE_TEST_SUITE_P(AsNoisyForItsEdgesAsTheDevelopmentBoxAtTwoPercent, NoisyPart,
-                         ::testing::Combine(::testing::Values(Noisy_case{"small_box", 0.4, 26}), ::testing::Values(0.04)));
+                         ::testing::Combine(::testing::Values(Noisy_case{"small_box", 0.4, 26}), ::testing::Values(0.04)), test_names::By_parameter());

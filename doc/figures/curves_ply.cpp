@@ -3,7 +3,8 @@
 //
 // Renders for the manual: faces crossed by the smoothed feature curves (step 5) and by the
 // layout curves (step 6) darkened over the regions / cell types.
-#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>

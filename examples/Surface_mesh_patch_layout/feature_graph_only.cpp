@@ -1,6 +1,6 @@
 // The feature graph of a CAD mesh (steps 1 to 4): regions, feature edges, nodes.
 //   feature_graph_only [MESH]
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>

@@ -3,8 +3,9 @@
 // the part grouped by the axis their normal is closest to, with a sign: the six sides of
 // a box-like part, fillets split between them.
 //   layout_from_user_graph [MESH]
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
-#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -8,9 +8,9 @@
 #include "read_input.h"
 #include "tool_options.h"
 
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
-#include <CGAL/Surface_mesh_patch_layout/patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
@@ -135,9 +135,7 @@ Layout compute_layout(const Mesh& mesh, const Curvature_result& c, const Feature
                       const std::vector<Feature_curve>& curves)
 {
   auto fcm = boost::make_iterator_property_map(c.face.begin(), get(boost::face_index, mesh));
-  auto region_map = boost::make_iterator_property_map(fg.region.begin(), get(boost::face_index, mesh));
   return PL::compute_patch_layout(mesh, fg.graph, curves, CGAL::parameters::face_curvature_map(fcm)
-                                                     .face_region_map(region_map)
                                                      .concurrency_tag(CGAL::Parallel_if_available_tag()));
 }
 

@@ -6,7 +6,7 @@
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_PATCH_LAYOUT_CLASS_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_PATCH_LAYOUT_CLASS_H
 
-#include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
+#include <CGAL/Surface_mesh_patch_layout/identifiers.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
 

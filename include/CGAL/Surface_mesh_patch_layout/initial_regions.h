@@ -9,6 +9,7 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INITIAL_REGIONS_H
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/identifiers.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curved_walls.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_adjacency.h>
@@ -32,10 +33,6 @@
 
 namespace CGAL {
 namespace Surface_mesh_patch_layout {
-
-/// \ingroup PkgSurfaceMeshPatchLayoutRef
-/// The region id of a face that belongs to no region.
-constexpr std::size_t no_region = (std::numeric_limits<std::size_t>::max)();
 
 namespace internal {
 

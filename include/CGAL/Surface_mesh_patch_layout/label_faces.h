@@ -8,7 +8,7 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_LABEL_FACES_H
 
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>

@@ -152,6 +152,32 @@ inline std::size_t grow_regions_impl(const Face_adjacency& adjacency, const std:
   return n;
 }
 
+// The growing that grow_regions() and compute_feature_graph() both run: the stability
+// threshold `t` (the caller's, or half the typical blend curvature of the free faces),
+// then the watershed from the initial regions in `label`. `area` is released before the
+// growing, whose memory peak is then lower.
+struct Grown_regions
+{
+  std::size_t count = 0;            // regions in all
+  double stability_threshold = 0;   // the `t` they were grown with
+};
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap, class NamedParameters>
+Grown_regions grow_from_initial_regions(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim,
+                                        const Face_adjacency& adjacency, const std::vector<Face_k>& curv,
+                                        std::vector<float> area, std::size_t n_initial, const NamedParameters& np,
+                                        std::vector<std::size_t>& label)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Grown_regions out;
+  const double half_typical = median_stability_threshold(curv, area, label);
+  out.stability_threshold = choose_parameter(get_parameter(np, internal_np::stability_threshold), half_typical);
+  std::vector<float>().swap(area);
+  out.count = grow_regions_impl(adjacency, curv, 2 * half_typical, face_centroids(tm, vpm, fim), n_initial,
+                                out.stability_threshold, label);
+  return out;
+}
+
 } // namespace internal
 
 /*!
@@ -204,10 +230,8 @@ template <class TriangleMesh, class FaceRegionMap, class NamedParameters = param
 std::size_t grow_regions(const TriangleMesh& tm, FaceRegionMap region,
                          const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, tm));
   internal::check_input_mesh(tm, vpm, "grow_regions");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const std::vector<internal::Face_k> curv = internal::face_curvatures_of<internal::Face_k>(tm, np);
@@ -219,14 +243,10 @@ std::size_t grow_regions(const TriangleMesh& tm, FaceRegionMap region,
     label[get(fim, f)] = r;
     if(r != no_region) n_initial = (std::max)(n_initial, r + 1);
   }
-  const std::vector<float> area = internal::face_areas(tm, vpm, fim);
-  const double half_typical = internal::median_stability_threshold(curv, area, label);
-  const double t = choose_parameter(get_parameter(np, internal_np::stability_threshold), half_typical);
-  const double typical = 2 * half_typical;
-  const std::size_t n = internal::grow_regions_impl(internal::Face_adjacency(tm, fim), curv, typical,
-                                                    internal::face_centroids(tm, vpm, fim), n_initial, t, label);
+  const internal::Grown_regions grown = internal::grow_from_initial_regions(
+    tm, vpm, fim, internal::Face_adjacency(tm, fim), curv, internal::face_areas(tm, vpm, fim), n_initial, np, label);
   for(auto f : faces(tm)) put(region, f, label[get(fim, f)]);
-  return n;
+  return grown.count;
 }
 
 } // namespace Surface_mesh_patch_layout

@@ -9,17 +9,19 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_SMOOTH_FEATURE_CURVES_H
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
-#include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_direction_field.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/surface_projection.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/for_each.h>
 #include <CGAL/use.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+
+#include <boost/range/counting_range.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -424,7 +426,7 @@ smooth_feature_curves_impl(const TriangleMesh& tm, const Feature_graph<TriangleM
   std::optional<Projection> own_projection;
   const Projection& projection = shared_projection ? *shared_projection : own_projection.emplace(tm, vpm);
 
-  parallel_for<Concurrency_tag>(graph.edges.size(), [&](std::size_t e) {
+  CGAL::for_each<Concurrency_tag>(boost::counting_range(std::size_t(0), graph.edges.size()), [&](std::size_t e) {
     Feature_curve<TriangleMesh, FT>& curve = curves[e];
     curve = edge_based_feature_curve(tm, graph, e, np);
     // spacing: the mean length of the mesh edges of the chain
@@ -434,8 +436,8 @@ smooth_feature_curves_impl(const TriangleMesh& tm, const Feature_graph<TriangleM
     spacing /= double(graph.edges[e].halfedges.size());
     const Curve_smoother<Projection, Field> smoother(projection, field, curve.closed, spacing);
     curve.energy.push_back(smoother.energy(curve.locations, smoother.points(curve.locations)));
-    if(graph.edges[e].is_border()) return;
-    smoother.smooth(curve.locations, steps, step_size * spacing, curve.energy);
+    if(!graph.edges[e].is_border()) smoother.smooth(curve.locations, steps, step_size * spacing, curve.energy);
+    return true;
   });
   return curves;
 }

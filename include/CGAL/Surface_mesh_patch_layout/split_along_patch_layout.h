@@ -9,7 +9,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>

@@ -41,13 +41,13 @@ inline double weighted_quantile(std::vector<std::pair<double, double>> value_wei
 }
 
 // The separation() below which a mesh counts as noisy: on a clean CAD mesh the flat and
-// the curved faces are orders of magnitude apart; the noisy boxes and brackets we measured
-// split their faces into extra regions below about 5.
+// the curved faces are orders of magnitude apart; below about 5, vertex noise splits the
+// faces of a part into extra regions.
 constexpr double noise_free_separation = 6;
 // The separation() after a single diffusion step above which a mesh counts as free of
-// noise, as the tessellation of a CAD model is (our clean parts give 130 to 630 there;
-// vertex noise of 1/170 of the edge length gives about 30, of 1/30 about 8): the
-// curvature is then taken at that finest scale.
+// noise, as the tessellation of a CAD model is (such a tessellation gives a hundred or
+// more there; vertex noise of 1/170 of the edge length gives about 30, of 1/30 about 8):
+// the curvature is then taken at that finest scale.
 constexpr double clean_mesh_separation = 50;
 // Below this, the faces form one class (a sphere, a torus), noisy or not.
 constexpr double single_class_separation = 2;

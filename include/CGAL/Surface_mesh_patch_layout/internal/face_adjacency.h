@@ -22,7 +22,9 @@ namespace internal {
 // walk from face to face over the whole mesh several times; through the halfedge
 // structure every step costs three or four lookups, and on a mesh that is not stored in
 // a spatial order (a mesher's output) each of them misses the cache. Built once, in one
-// pass over the faces in memory order.
+// pass over the faces in memory order. Kept for speed instead of the halfedge walks of
+// PMP::connected_components(): the flat components and the growing together took half
+// the time on a 2M-triangle part in a mesher's order (pipeline_benchmark, stages 2 and 3).
 class Face_adjacency
 {
 public:

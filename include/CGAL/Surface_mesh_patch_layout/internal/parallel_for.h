@@ -22,6 +22,10 @@ namespace internal {
 // Calls `body(i)` for every i in [0, n), in parallel with TBB when `ConcurrencyTag`
 // is `CGAL::Parallel_tag` (what `CGAL::Parallel_if_available_tag` is where TBB is
 // linked). Iterations must be independent: each writes only its own outputs.
+// For loops over the vertices, whose bodies are a few dozen flops: CGAL::for_each (used
+// for the coarser loops, per feature edge) calls its body through a std::function per
+// element, which on a diffusion row (a vertex's six neighbours, ten floats each) takes a
+// quarter more time than this inlined loop (measured sequentially, 2M rows, GCC -O3).
 template <class ConcurrencyTag, class Body>
 void parallel_for(std::size_t n, const Body& body)
 {

@@ -4,14 +4,15 @@
 // Step 6 of the pipeline (paper §4, Algorithm 4): the patch layout of a feature graph,
 // its offset nodes, offset curves and node curves, and the cells they bound.
 
-#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_PATCH_LAYOUT_H
-#define CGAL_SURFACE_MESH_PATCH_LAYOUT_PATCH_LAYOUT_H
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_COMPUTE_PATCH_LAYOUT_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_COMPUTE_PATCH_LAYOUT_H
 
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
-#include <CGAL/Surface_mesh_patch_layout/feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/layout_builder.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/layout_context.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -60,47 +61,14 @@ Patch_layout<TriangleMesh, FT> compute_patch_layout_impl(const TriangleMesh& tm,
                                     get_const_property_map(CGAL::vertex_point, tm));
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  typedef Layout_builder<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>,
-                                   std::decay_t<decltype(fim)>, GT, FT> Builder;
+  if(!graph.face_regions.empty() && graph.face_regions.size() != num_faces(tm))
+    throw Invalid_input("compute_patch_layout: the graph's face_regions do not have one region per face of the mesh");
   std::optional<Projection_for<TriangleMesh, NamedParameters>> own_projection;
   const auto& projection = shared_projection ? *shared_projection : own_projection.emplace(tm, vpm);
-  // the regions of the faces, if the caller has them (else the builder floods the graph)
-  std::vector<std::size_t> region;
-  if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::face_region_map_t>::value)
-  {
-    const auto region_map = get_parameter(np, internal_np::face_region_map);
-    region.resize(num_faces(tm));
-    std::vector<std::size_t> faces_of_region(graph.regions.size(), 0);
-    for(auto f : faces(tm))
-    {
-      const std::size_t r = get(region_map, f);
-      if(r >= graph.regions.size())
-        throw Invalid_input("compute_patch_layout: face_region_map gives a face a region the graph does not have");
-      region[get(fim, f)] = r;
-      ++faces_of_region[r];
-    }
-    // the map must be the one of the graph: the same sizes, the same initial faces, the
-    // same sides of its edges
-    bool same = true;
-    for(std::size_t r = 0; r < graph.regions.size(); ++r)
-    {
-      same = same && faces_of_region[r] == graph.regions[r].number_of_faces;
-      for(auto f : graph.regions[r].initial_faces) same = same && region[get(fim, f)] == r;
-    }
-    for(const auto& e : graph.edges)
-      for(auto h : e.halfedges)
-      {
-        const auto f = face(h, tm), g = face(opposite(h, tm), tm);
-        typedef boost::graph_traits<TriangleMesh> Graph_traits;
-        same = same && f != Graph_traits::null_face() && region[get(fim, f)] == e.left_region &&
-               (g == Graph_traits::null_face() ? e.is_border() : region[get(fim, g)] == e.right_region);
-      }
-    if(!same)
-      throw Invalid_input("compute_patch_layout: face_region_map is not the region map of the graph");
-  }
-  Builder builder(tm, vpm, vim, fim, graph, feature_curves, face_curvatures_of<Face_k>(tm, np), support,
-                  split_angle * M_PI / 180, projection, std::move(region));
-  return builder.template build<Concurrency_tag>();
+  typedef Layout_context<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>,
+                         std::decay_t<decltype(fim)>, GT, FT> Context;
+  const Context context(tm, vpm, vim, fim, graph, feature_curves, face_curvatures_of<Face_k>(tm, np), projection);
+  return build_patch_layout<Concurrency_tag>(context, support, split_angle * M_PI / 180);
 }
 
 } // namespace internal
@@ -205,20 +173,14 @@ Border edges (on an open mesh) are kept as border curves of the face patches the
     \cgalParamDescription{the face curvatures}
     \cgalParamDefault{computed with `estimate_face_principal_curvatures()`}
   \cgalParamNEnd
-  \cgalParamNBegin{face_region_map}
-    \cgalParamDescription{the region of every face, as filled by `compute_feature_graph()` or given to
-      `extract_feature_graph()` with `graph`; saves recovering it from the graph by a flood fill over the mesh}
-    \cgalParamType{a model of `ReadablePropertyMap` from faces to `std::size_t`}
-    \cgalParamDefault{recovered from `graph`}
-  \cgalParamNEnd
   \cgalParamNBegin{concurrency_tag}
     \cgalParamDescription{shoots the rays of the offset curves in parallel with TBB; the result is the same}
     \cgalParamDefault{`CGAL::Sequential_tag`}
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\throws Invalid_input if `feature_curves` does not match `graph`, if `face_region_map` gives a
-region `graph` does not have, or for parameters out of range
+\throws Invalid_input if `feature_curves` does not match `graph`, if the graph's `face_regions`
+do not match `tm`, or for parameters out of range
 */
 template <class TriangleMesh, class FT, class NamedParameters = parameters::Default_named_parameters>
 Patch_layout<TriangleMesh, FT> compute_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,

@@ -1,0 +1,142 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Node curves (paper §4.3) and border curves. Around each node, for each feature edge,
+// the two offset nodes of the edge's regions are joined by the cut of the mesh with the
+// plane through both and the mean of their normals; a face patch whose edge is not offset
+// is closed off the same way; the two halves of a split offset node are joined; the arc of
+// a rounded corner is a node curve as it is. Border edges are kept as border curves.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_NODE_CURVES_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_NODE_CURVES_H
+
+#include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/offset_curves.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/offset_nodes.h>
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+namespace internal {
+
+// Points of the chord that stands in for a node curve the plane cut could not make.
+constexpr int node_chord_intervals = 8;
+
+// The border curves: one per border edge of the graph, on its mesh vertices.
+template <class Context>
+std::vector<typename Context::Layout::Curve> border_curves(const Context& ctx)
+{
+  std::vector<typename Context::Layout::Curve> out;
+  const auto& graph = ctx.graph();
+  for(std::size_t e = 0; e < graph.edges.size(); ++e)
+  {
+    const auto& edge = graph.edges[e];
+    if(!edge.is_border()) continue;
+    typename Context::Layout::Curve c;
+    c.type = Layout_curve_type::BORDER;
+    c.edge = e;
+    c.region = edge.left_region;
+    c.closed = edge.is_closed();
+    for(auto v : graph.edge_vertices(e, ctx.mesh())) c.locations.push_back(ctx.location_of_vertex_in_region(v, edge.left_region));
+    if(c.closed && !c.locations.empty()) c.locations.pop_back();
+    out.push_back(c);
+  }
+  return out;
+}
+
+// The node curves of a layout whose offset nodes are `offset_nodes` (those of `nodes`
+// followed by the split ends of `offset`).
+template <class Context>
+std::vector<typename Context::Layout::Curve> node_curves(const Context& ctx, const Offset_nodes<typename Context::Layout>& nodes,
+                                                         const Offset_curves<typename Context::Layout>& offset,
+                                                         const std::vector<typename Context::Layout::Offset_node>& offset_nodes)
+{
+  typedef typename Context::Layout::Curve Curve;
+  const std::size_t none = Context::none;
+  const auto& graph = ctx.graph();
+  std::vector<Curve> out;
+  // A node curve around node n from offset node `from` to `to`, crossing edge e (none if
+  // it crosses none); `region`: the face patch it closes off, if any (see Patch_layout::Curve).
+  auto add = [&](std::size_t n, std::size_t e, std::size_t from, std::size_t to, std::size_t region) {
+    if(from == none || to == none || from == to) return;
+    const auto& a = offset_nodes[from].location;
+    const auto& b = offset_nodes[to].location;
+    Curve c;
+    c.type = Layout_curve_type::NODE;
+    c.edge = e;
+    c.node = n;
+    c.region = region;
+    c.start = from;
+    c.end = to;
+    c.locations = ctx.cutter().cut_either_way(a, b, ctx.face_normal(a.first), ctx.face_normal(b.first));
+    if(c.locations.empty()) // the cut did not reach: the chord, projected
+      for(int k = 0; k <= node_chord_intervals; ++k)
+        c.locations.push_back(k == 0 ? a : (k == node_chord_intervals ? b : ctx.project(ctx.point(a) + (ctx.point(b) - ctx.point(a)) * (double(k) / node_chord_intervals),
+                                                                                  c.locations.back().first)));
+    out.push_back(c);
+  };
+  // Where the face patch of r ends at node n beside edge e when e is not offset in r: the
+  // offset node of (n, r), or at a split the end of the offset curve of r's other edge.
+  auto face_patch_end = [&](std::size_t n, std::size_t r, std::size_t e) {
+    if(!nodes.is_split(n, r)) return nodes.at(n, r, e);
+    auto it = offset.split_ends_at.find(Node_region(n, r));
+    if(it != offset.split_ends_at.end())
+      for(std::size_t o : it->second)
+        if(offset_nodes[o].edge != e) return o;
+    return none;
+  };
+  for(std::size_t e = 0; e < graph.edges.size(); ++e)
+  {
+    const auto& edge = graph.edges[e];
+    if(edge.is_border() || edge.is_closed()) continue;
+    const auto offset_of = [&](std::size_t side) { return offset.of_edge_side.find(std::make_pair(e, side)); };
+    const bool fillet = offset_of(0) != offset.of_edge_side.end() || offset_of(1) != offset.of_edge_side.end();
+    // the ends of the fillet on each side: those of its offset curve, or where the face
+    // patch ends if not offset on this side (its offset nodes coincide, or the edge is
+    // shorter than the blend: then a curve closes the face patch off between them)
+    std::size_t ends[2][2]; // [side][at the target]
+    for(std::size_t side = 0; side < 2; ++side)
+    {
+      const std::size_t r = side == 0 ? edge.left_region : edge.right_region;
+      auto it = offset_of(side);
+      if(it != offset.of_edge_side.end())
+      {
+        ends[side][0] = offset.curves[it->second].start;
+        ends[side][1] = offset.curves[it->second].end;
+        continue;
+      }
+      ends[side][0] = face_patch_end(edge.source_node, r, e);
+      ends[side][1] = face_patch_end(edge.target_node, r, e);
+      if(edge.source_node != edge.target_node) add(edge.source_node, fillet ? e : none, ends[side][0], ends[side][1], r);
+    }
+    if(!fillet) continue;
+    // from the left offset node to the right one, at both ends
+    add(edge.source_node, e, ends[1][0], ends[0][0], none);
+    add(edge.target_node, e, ends[0][1], ends[1][1], none);
+  }
+  // at a split offset node, its two halves joined
+  for(const auto& s : offset.split_ends_at)
+    if(s.second.size() == 2) add(s.first.first, none, s.second[0], s.second[1], s.first.second);
+  // at a rounded corner, the arc between its ends
+  for(const auto& corner : nodes.arcs)
+  {
+    Curve c;
+    c.type = Layout_curve_type::NODE;
+    c.node = corner.node;
+    c.region = offset_nodes[corner.start].region;
+    c.start = corner.start;
+    c.end = corner.end;
+    c.locations = corner.locations;
+    out.push_back(c);
+  }
+  return out;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif
