@@ -12,12 +12,15 @@
 
 #include "test_names.h"
 
+#include <CGAL/version.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace PL = CGAL::Surface_mesh_patch_layout;
@@ -28,6 +31,19 @@ typedef Mesh::Vertex_index vertex_descriptor;
 typedef Mesh::Face_index face_descriptor;
 
 namespace {
+
+// The vertex property map `name` that an earlier call added to m (CGAL 6 returns an
+// optional map where 5.x returned a pair).
+template <class T, class SurfaceMesh>
+auto existing_vertex_map(const SurfaceMesh& m, const std::string& name)
+{
+#if CGAL_VERSION_NR >= 1060000000
+  return *m.template property_map<typename SurfaceMesh::Vertex_index, T>(name);
+#else
+  return m.template property_map<typename SurfaceMesh::Vertex_index, T>(name).first;
+#endif
+}
+
 
 double median(std::vector<double> v)
 {
@@ -50,7 +66,7 @@ struct Errors
 template <class Surface, class Keep>
 Errors vertex_errors(const Surface& s, const Mesh& m, double k_ref, const Keep& keep)
 {
-  auto curv = m.property_map<vertex_descriptor, Curvatures>("v:curvatures").first;
+  auto curv = existing_vertex_map<Curvatures>(m, "v:curvatures");
   std::vector<double> ek_max, ek_min, ang;
   for(vertex_descriptor v : m.vertices())
   {
@@ -117,7 +133,7 @@ TEST(PrincipalCurvatures, OrderedUnitOrthogonalTangentDirections)
 {
   const analytic::Torus torus;
   const Mesh m = with_curvatures(torus.mesh(20000));
-  auto curv = m.property_map<vertex_descriptor, Curvatures>("v:curvatures").first;
+  auto curv = existing_vertex_map<Curvatures>(m, "v:curvatures");
   for(vertex_descriptor v : m.vertices())
   {
     const Curvatures& c = curv[v];
@@ -139,8 +155,8 @@ TEST(PrincipalCurvatures, SignFollowsOrientation)
   CGAL::Polygon_mesh_processing::reverse_face_orientations(inside_out);
   m = with_curvatures(m);
   inside_out = with_curvatures(inside_out);
-  auto c_out = m.property_map<vertex_descriptor, Curvatures>("v:curvatures").first;
-  auto c_in = inside_out.property_map<vertex_descriptor, Curvatures>("v:curvatures").first;
+  auto c_out = existing_vertex_map<Curvatures>(m, "v:curvatures");
+  auto c_in = existing_vertex_map<Curvatures>(inside_out, "v:curvatures");
   for(vertex_descriptor v : m.vertices())
   {
     EXPECT_GT(c_out[v].k_max, 0.8);
@@ -160,8 +176,8 @@ TEST(PrincipalCurvatures, ScaleCovariant)
     for(vertex_descriptor v : scaled.vertices())
       scaled.point(v) = CGAL::ORIGIN + (scaled.point(v) - CGAL::ORIGIN) * s;
     scaled = with_curvatures(scaled);
-    auto c = m.property_map<vertex_descriptor, Curvatures>("v:curvatures").first;
-    auto cs = scaled.property_map<vertex_descriptor, Curvatures>("v:curvatures").first;
+    auto c = existing_vertex_map<Curvatures>(m, "v:curvatures");
+    auto cs = existing_vertex_map<Curvatures>(scaled, "v:curvatures");
     for(vertex_descriptor v : m.vertices())
     {
       ASSERT_NEAR(cs[v].k_max * s, c[v].k_max, 1e-6 * std::abs(c[v].k_max) + 1e-9);

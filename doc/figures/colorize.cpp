@@ -11,8 +11,8 @@
 typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Mesh;
 CGAL::IO::Color hue(double t){ t = std::max(0., std::min(1., t)); double r = std::min(1., std::max(0., 1.5 - std::abs(4*t-3))), g = std::min(1., std::max(0., 1.5 - std::abs(4*t-2))), b = std::min(1., std::max(0., 1.5 - std::abs(4*t-1))); return CGAL::IO::Color((unsigned char)(255*r),(unsigned char)(255*g),(unsigned char)(255*b)); }
 int main(int argc, char** argv){ std::string mode = argv[1]; Mesh m; std::ifstream is(argv[2], std::ios::binary); CGAL::IO::read_PLY(is, m);
-  if(mode == "kmax") { auto k = m.property_map<Mesh::Vertex_index, float>("v:k_max").first; double mx = 0; for(auto v : m.vertices()) mx = std::max(mx, double(std::abs(k[v])));
+  if(mode == "kmax") { auto k = m.add_property_map<Mesh::Vertex_index, float>("v:k_max").first; double mx = 0; for(auto v : m.vertices()) mx = std::max(mx, double(std::abs(k[v])));
     auto c = m.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first; for(auto v : m.vertices()) c[v] = hue(std::abs(k[v]) / mx); }
-  else { auto r = m.property_map<Mesh::Face_index, int>("f:region").first; auto c = m.property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
+  else { auto r = m.add_property_map<Mesh::Face_index, int>("f:region").first; auto c = m.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
     for(auto f : m.faces()) { unsigned h = unsigned(r[f]) * 2654435761u; c[f] = CGAL::IO::Color(90 + (h >> 8) % 160, 90 + (h >> 16) % 160, 90 + (h >> 24) % 160); } }
   std::ofstream os(argv[3], std::ios::binary); CGAL::IO::set_binary_mode(os); CGAL::IO::write_PLY(os, m); }

@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>

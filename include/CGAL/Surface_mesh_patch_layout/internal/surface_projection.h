@@ -8,8 +8,13 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/version.h>
+#if CGAL_VERSION_NR >= 1060000000 // CGAL 6 renamed the traits (the old header warns)
+#include <CGAL/AABB_traits_3.h>
+#else
+#include <CGAL/AABB_traits.h>
+#endif
 #include <CGAL/Polygon_mesh_processing/locate.h>
 
 #include <algorithm>
@@ -162,7 +167,11 @@ private:
   }
 
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> Primitive;
+#if CGAL_VERSION_NR >= 1060000000
+  typedef CGAL::AABB_traits_3<GeomTraits, Primitive> Traits;
+#else
   typedef CGAL::AABB_traits<GeomTraits, Primitive> Traits;
+#endif
   typedef CGAL::AABB_tree<Traits> Tree;
   static constexpr int max_walk = 64;
   static constexpr std::size_t max_ball_faces = 256;
