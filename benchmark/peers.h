@@ -31,6 +31,7 @@
 #include <cstddef>
 #include <memory>
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -175,10 +176,11 @@ struct Ransac_settings
 inline std::vector<std::size_t> efficient_ransac_partition(const Mesh& m, double mean_edge,
                                                            const Ransac_settings& settings = Ransac_settings())
 {
-  typedef std::pair<K::Point_3, K::Vector_3> Point_with_normal;
+  // the face of each point goes with it: set_input() reorders the points (the octree sorts them)
+  typedef std::tuple<K::Point_3, K::Vector_3, std::size_t> Point_with_normal;
   typedef std::vector<Point_with_normal> Points;
-  typedef CGAL::Shape_detection::Efficient_RANSAC_traits<K, Points, CGAL::First_of_pair_property_map<Point_with_normal>,
-                                                          CGAL::Second_of_pair_property_map<Point_with_normal>> Traits;
+  typedef CGAL::Shape_detection::Efficient_RANSAC_traits<K, Points, CGAL::Nth_of_tuple_property_map<0, Point_with_normal>,
+                                                          CGAL::Nth_of_tuple_property_map<1, Point_with_normal>> Traits;
   typedef CGAL::Shape_detection::Efficient_RANSAC<Traits> Ransac;
   namespace SD = CGAL::Shape_detection;
   Points points;
@@ -187,7 +189,7 @@ inline std::vector<std::size_t> efficient_ransac_partition(const Mesh& m, double
   {
     const auto h = m.halfedge(f);
     points.emplace_back(CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))),
-                        CGAL::Polygon_mesh_processing::compute_face_normal(f, m));
+                        CGAL::Polygon_mesh_processing::compute_face_normal(f, m), std::size_t(f));
   }
   const auto box = CGAL::bounding_box(m.points().begin(), m.points().end());
   const double diagonal = std::sqrt(CGAL::squared_distance(box.min(), box.max()));
@@ -210,16 +212,20 @@ inline std::vector<std::size_t> efficient_ransac_partition(const Mesh& m, double
   const double too_large = settings.max_radius * diagonal;
   for(const auto& shape : ransac.shapes())
   {
-    const std::vector<std::size_t>& faces = shape->indices_of_assigned_points();
+    const std::vector<std::size_t>& faces = shape->indices_of_assigned_points(); // into the reordered points
     if(faces.empty()) continue;
     double size = 0;
     if(auto c = dynamic_cast<const SD::Cylinder<Traits>*>(shape.get())) size = c->radius();
     else if(auto s = dynamic_cast<const SD::Sphere<Traits>*>(shape.get())) size = s->radius();
     else if(auto t = dynamic_cast<const SD::Torus<Traits>*>(shape.get())) size = t->major_radius();
     else if(auto k = dynamic_cast<const SD::Cone<Traits>*>(shape.get()))
-      size = std::sqrt(CGAL::squared_distance(k->apex(), points[faces.front()].first));
+      size = std::sqrt(CGAL::squared_distance(k->apex(), std::get<0>(points[faces.front()])));
     if(!(size <= too_large)) continue; // NaN too
-    for(std::size_t f : faces) if(label[f] == unset) label[f] = next;
+    for(std::size_t i : faces)
+    {
+      const std::size_t f = std::get<2>(points[i]);
+      if(label[f] == unset) label[f] = next;
+    }
     ++next;
   }
   label_leftover_pieces(m, next, label);

@@ -10,9 +10,7 @@
 #ifndef SMPL_TEST_BREP_SCORING_H
 #define SMPL_TEST_BREP_SCORING_H
 
-#include <CGAL/AABB_segment_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
+#include "aabb_compat.h"
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
@@ -124,8 +122,8 @@ inline Partition_score score_partition(const Mesh& input, const Mesh& m, const s
   if(brep.empty() || cells.empty()) return s;
   const double h = mean_edge_length(input);
   typedef std::vector<K::Segment_3>::const_iterator Iterator;
-  typedef CGAL::AABB_segment_primitive<K, Iterator> Primitive;
-  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(brep.begin(), brep.end());
+  typedef aabb::Segment_primitive<K, Iterator> Primitive;
+  CGAL::AABB_tree<aabb::Traits<K, Primitive>> tree(brep.begin(), brep.end());
   tree.accelerate_distance_queries();
   std::vector<double> d;
   for(const K::Segment_3& seg : cells)

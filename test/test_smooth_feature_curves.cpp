@@ -8,9 +8,7 @@
 #include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
+#include "aabb_compat.h"
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
@@ -239,7 +237,7 @@ TEST(SmoothedCurves, EndAtNodesLieOnMeshAndDecreaseEnergy)
   const Smoothed s = smooth(p.mesh);
   const double diag = diagonal(p.mesh);
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
-  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(faces(p.mesh).first, faces(p.mesh).second, p.mesh);
+  CGAL::AABB_tree<aabb::Traits<K, Primitive>> tree(faces(p.mesh).first, faces(p.mesh).second, p.mesh);
   tree.accelerate_distance_queries();
   double raw_total = 0, smooth_total = 0;
   for(const Curve& c : s.curves)

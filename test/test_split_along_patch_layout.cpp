@@ -12,9 +12,7 @@
 #include <CGAL/Surface_mesh_patch_layout/spatial_order.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
+#include "aabb_compat.h"
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -96,7 +94,7 @@ TEST(SplitAlongPatchLayout, CoversTheInputExactlyAndKnowsTheSourceFaces)
   EXPECT_TRUE(CGAL::is_closed(r.mesh));
   // every vertex on the input surface, every face inside its source face
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
-  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(faces(p.mesh).first, faces(p.mesh).second, p.mesh);
+  CGAL::AABB_tree<aabb::Traits<K, Primitive>> tree(faces(p.mesh).first, faces(p.mesh).second, p.mesh);
   tree.accelerate_distance_queries();
   const CGAL::Bbox_3 b = PMP::bbox(p.mesh);
   const double diag = std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) + CGAL::square(b.zmax() - b.zmin()));

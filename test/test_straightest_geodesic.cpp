@@ -5,9 +5,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/internal/straightest_geodesic.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
+#include "aabb_compat.h"
 #include <CGAL/boost/graph/generators.h>
 
 #include <gtest/gtest.h>
@@ -27,7 +25,7 @@ namespace {
 PMP::Face_location<Mesh, double> locate(const Mesh& m, const K::Point_3& p)
 {
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
-  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree;
+  CGAL::AABB_tree<aabb::Traits<K, Primitive>> tree;
   PMP::build_AABB_tree(m, tree);
   return PMP::locate_with_AABB_tree(p, tree, m);
 }

@@ -1,0 +1,257 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Creases: the mesh edges where the part has a C0 edge (an unfilleted edge, a chamfer's
+// border, a hole's rim), told from the edges of fillets and from noise by how the
+// surface turns some edges away from them.
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_DETECT_CREASES_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_DETECT_CREASES_H
+
+#include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/straightest_geodesic.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+namespace internal {
+
+// On a crease, the edge turns by at least this fraction of the turn of the surface
+// between its two sides `crease_reach` mean edge lengths away.
+constexpr double crease_concentration = 0.75;
+constexpr double crease_reach = 4;
+// ... and at least this many times as much as each of its faces turns against its own
+// side there (on a noisy fillet the edge's turn is noise, and each face turns with the
+// fillet towards its side).
+constexpr double crease_side_ratio = 2.5;
+// Degrees: an edge that turns this much is a crease whatever the surface beside it does:
+// a blend resolved by fewer than two triangles across, or an edge of a part meshed so
+// coarsely that the geodesics leave the faces beside it.
+constexpr double certain_crease_angle = 60;
+// Degrees: an edge within this of the direction of a crease it meets at a vertex runs on from it.
+constexpr double crease_continuation = 30;
+
+inline double angle_between(const Vec3& a, const Vec3& b)
+{
+  return std::acos((std::max)(-1., (std::min)(1., dot(a, b))));
+}
+
+// The crease flags of the edges, by edge index (see detect_creases()).
+template <class TriangleMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap, class EdgeIndexMap>
+std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
+                               EdgeIndexMap eim, double sharpness_angle)
+{
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::edge_descriptor edge_descriptor;
+  typedef Straightest_geodesic<TriangleMesh, VertexPointMap, double> Walker;
+  auto point = [&](vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
+  std::vector<Vec3> normal(num_faces(tm)); // unit, by face index; zero for a face of zero area
+  for(auto f : faces(tm))
+  {
+    const halfedge_descriptor h = halfedge(f, tm);
+    const Vec3 p = point(source(h, tm));
+    normal[get(fim, f)] = normalized(cross(point(target(h, tm)) - p, point(target(next(h, tm), tm)) - p));
+  }
+  double mean_edge = 0;
+  for(auto e : edges(tm)) mean_edge += distance(point(source(halfedge(e, tm), tm)), point(target(halfedge(e, tm), tm)));
+  mean_edge /= double((std::max<std::size_t>)(1, num_edges(tm)));
+
+  // the candidates: edges whose two faces turn by the angle or more
+  const double candidate_angle = sharpness_angle * M_PI / 180;
+  std::vector<char> candidate(num_edges(tm), 0);
+  std::vector<double> turn(num_edges(tm), 0.);
+  std::vector<edge_descriptor> edge_of(num_edges(tm));
+  for(auto e : edges(tm))
+  {
+    const std::size_t i = get(eim, e);
+    edge_of[i] = e;
+    const halfedge_descriptor h = halfedge(e, tm);
+    const auto f = face(h, tm), g = face(opposite(h, tm), tm);
+    if(f == Graph_traits::null_face() || g == Graph_traits::null_face()) continue;
+    const Vec3 &nf = normal[get(fim, f)], &ng = normal[get(fim, g)];
+    if(squared_norm(nf) == 0 || squared_norm(ng) == 0) continue;
+    turn[i] = angle_between(nf, ng);
+    candidate[i] = turn[i] >= candidate_angle;
+  }
+
+  // The normal of the surface one to `crease_reach` mean edge lengths from the middle of
+  // the edge of h on the side of face(h), along the straightest geodesic perpendicular to
+  // the edge. On a crease the surface turns between its two sides about as much as
+  // across the edge (plus what the faces beside it curve along those geodesics); on a
+  // fillet much more (its turn is spread over its width: a fillet meshed as strips of
+  // triangles turns at each strip's edge); across noise hardly at all.
+  const Walker walker(tm, vpm);
+  auto far_normal = [&](halfedge_descriptor h) {
+    const auto f = face(h, tm);
+    const auto c = walker.corners(f);
+    typename Walker::Face_location start;
+    start.first = f;
+    for(int k = 0; k < 3; ++k) start.second[k] = (c[k] == source(h, tm) || c[k] == target(h, tm)) ? 0.5 : 0.;
+    const Vec3 a = point(source(h, tm)), b = point(target(h, tm));
+    Vec3 dir = normalized(cross(normal[get(fim, f)], b - a));
+    if(dot(dir, point(target(next(h, tm), tm)) - (a + b) * 0.5) < 0) dir = -dir;
+    // the faces the geodesic crosses in the second half of its way, weighted by the
+    // length it runs in each: one face's normal would be as noisy as the mesh
+    const double reach = crease_reach * mean_edge;
+    const auto path = walker.walk(start, dir, reach, [](typename Graph_traits::face_descriptor) { return true; });
+    Vec3 sum;
+    for(std::size_t k = 0; k + 1 < path.points.size(); ++k)
+    {
+      const double from = (std::max)(path.points[k].length, 0.5 * reach), to = path.points[k + 1].length;
+      if(to > from) sum += normal[get(fim, path.points[k + 1].location.first)] * (to - from);
+    }
+    if(squared_norm(sum) == 0) sum = normal[get(fim, path.points.back().location.first)];
+    return normalized(sum);
+  };
+  std::vector<char> crease(num_edges(tm), 0);
+  for(std::size_t i = 0; i < crease.size(); ++i)
+  {
+    if(!candidate[i]) continue;
+    const halfedge_descriptor h = halfedge(edge_of[i], tm), o = opposite(h, tm);
+    const Vec3 left = far_normal(h), right = far_normal(o);
+    const double far = angle_between(left, right);
+    // each face turns against its own side much less than across the edge
+    const double side = (std::max)(angle_between(normal[get(fim, face(h, tm))], left), angle_between(normal[get(fim, face(o, tm))], right));
+    crease[i] = turn[i] >= certain_crease_angle * M_PI / 180 ||
+                (far >= candidate_angle && turn[i] >= crease_concentration * far && turn[i] >= crease_side_ratio * side);
+  }
+
+  // Near a corner where creases meet, or where noise turns a face, the geodesics of an
+  // edge can end beyond another crease. A candidate that runs on from the end of a crease
+  // (within `crease_continuation` of its direction) and turns at least half as much is a
+  // crease too, until none is added.
+  std::vector<std::vector<std::size_t>> creases_at(num_vertices(tm));
+  auto add_at_ends = [&](std::size_t i) {
+    creases_at[get(vim, source(edge_of[i], tm))].push_back(i);
+    creases_at[get(vim, target(edge_of[i], tm))].push_back(i);
+  };
+  for(std::size_t i = 0; i < crease.size(); ++i) if(crease[i]) add_at_ends(i);
+  auto direction_from = [&](std::size_t i, vertex_descriptor v) {
+    const halfedge_descriptor h = halfedge(edge_of[i], tm);
+    return normalized(point(source(h, tm) == v ? target(h, tm) : source(h, tm)) - point(v));
+  };
+  const double continuation = std::cos(crease_continuation * M_PI / 180);
+  for(bool added = true; added;)
+  {
+    std::vector<std::size_t> runs_on;
+    for(std::size_t i = 0; i < crease.size(); ++i)
+    {
+      if(!candidate[i] || crease[i]) continue;
+      bool found = false;
+      for(vertex_descriptor v : {source(edge_of[i], tm), target(edge_of[i], tm)})
+        for(std::size_t j : creases_at[get(vim, v)])
+          found = found || (dot(direction_from(i, v), direction_from(j, v)) < -continuation && 2 * turn[i] >= turn[j]);
+      if(found) runs_on.push_back(i);
+    }
+    for(std::size_t i : runs_on) { crease[i] = 1; add_at_ends(i); }
+    added = !runs_on.empty();
+  }
+  return crease;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Marks the creases of `tm`: the mesh edges where the part it was meshed from has an edge
+that is not smooth (C0: an unfilleted edge, the border of a chamfer, the rim of a hole or
+of a boss), and leaves every other edge unmarked.
+
+An edge is a crease where the normals of its two faces turn by at least
+`sharpness_angle` and the surface turns about as much between its two sides some edges
+away: the mean normals along straightest geodesics from the middle of the edge,
+perpendicular to it, from two to four mean edge lengths away on either side differ by at
+least `sharpness_angle`, the edge has at least three quarters of that turn, and each of
+its faces turns against its own side by at most 1/2.5 of the edge's turn. An edge that
+turns by 60 degrees or more is a crease in any case (a blend resolved by fewer than two
+triangles across, or a part meshed so coarsely that the geodesics leave the faces beside
+the edge). A fillet's
+turn is spread over its width, so that its sides turn much more than any one of its
+edges (also where the mesh is made of strips along the fillet, each planar); noise turns
+an edge, but not the surface beside it. Edges that run on from the end of a crease (at
+most 30 degrees off its direction) and turn at least half as much are creases too: near
+a corner the geodesics of an edge may end beyond another crease.
+
+A blend narrower than the mesh resolves (one triangle across, whose two edges each turn by
+half of the blend's angle) is two creases where those halves reach 60 degrees (a
+quarter-turn fillet is not: its edges turn by 45 degrees, the geodesics cross it, and it
+is taken for a blend). On a noisy mesh, edges inside a fillet that noise turns as much as
+the fillet turns over the geodesics' reach can be taken for creases: at vertex noise of 8
+to 9 % of an edge, about one edge in two thousand where the fillets are four edges wide,
+one in 150 where they are seven or more (the reach then covers a smaller part of the
+fillet's turn).
+
+This is the first step of handling sharp edges in the layout; the later steps
+(`compute_feature_graph()`, `compute_patch_layout()`) do not read the creases yet.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam EdgeIsCreaseMap a model of `WritablePropertyMap` from edges to `bool`
+
+\param tm the triangle mesh
+\param edge_is_crease receives `true` for the creases, `false` for the other edges
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{sharpness_angle}
+    \cgalParamDescription{the least angle, in degrees, between the normals of the two faces of a crease}
+    \cgalParamType{`double`}
+    \cgalParamDefault{20}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{the points of the vertices}
+    \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_index_map, face_index_map, edge_index_map}
+    \cgalParamDescription{indices of the vertices, faces and edges from 0}
+    \cgalParamDefault{the internal maps, initialised if needed}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\returns the number of creases
+
+\throws Invalid_input for `sharpness_angle` outside (0, 180) and for a mesh that
+`compute_feature_graph()` refuses
+*/
+template <class TriangleMesh, class EdgeIsCreaseMap, class NamedParameters = parameters::Default_named_parameters>
+std::size_t detect_creases(const TriangleMesh& tm, EdgeIsCreaseMap edge_is_crease,
+                           const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const double angle = choose_parameter(get_parameter(np, internal_np::sharpness_angle), 20.);
+  if(!(angle > 0) || !(angle < 180))
+    throw Invalid_input("detect_creases: sharpness_angle must be in (0, 180) degrees, not " + std::to_string(angle));
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm));
+  internal::check_input_mesh(tm, vpm, "detect_creases");
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
+  const std::vector<char> crease = internal::crease_flags(tm, vpm, vim, fim, eim, angle);
+  std::size_t count = 0;
+  for(auto e : edges(tm))
+  {
+    const bool is_crease = crease[get(eim, e)] != 0;
+    put(edge_is_crease, e, is_crease);
+    count += is_crease;
+  }
+  return count;
+}
+
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif
