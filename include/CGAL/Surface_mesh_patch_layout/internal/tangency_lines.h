@@ -51,8 +51,10 @@ struct Tangency_line
 // and one such point tilts a least-squares line by degrees. The line is fitted again to
 // the points within `tolerance` (or three times the median distance, on a noisy mesh) of
 // the last one. False if fewer than three points remain.
-// The main axis is found by power iteration on the 3x3 covariance, which is as exact as
-// an eigensolver here and several times cheaper on these few points.
+// The main axis is found by power iteration on the 3x3 covariance (twenty steps, from
+// the chord of the points): CGAL's linear_least_squares_fitting_3() finds the same axis
+// by an eigensolver; the package's thresholds were set with this one, and replacing it
+// would move every fitted line by rounding.
 inline bool fit_robust_line(const std::vector<Vec3>& points, double tolerance, Vec3& origin, Vec3& direction)
 {
   std::vector<char> inlier(points.size(), 1);
