@@ -113,7 +113,6 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typedef boost::graph_traits<TriangleMesh> Graph_traits;
   typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
                                                        CGAL::Sequential_tag>::type Concurrency_tag;
 
