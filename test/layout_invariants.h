@@ -94,6 +94,11 @@ std::string curves_touching_away_from_offset_nodes(const Mesh& input, const Layo
   for(std::size_t i = 0; i < segments.size(); ++i)
     for(std::size_t j = i + 1; j < segments.size(); ++j)
     {
+      // the two sides of a crease are one line of the mesh by definition (each bounds the
+      // cells on its own side); any other pair must not touch
+      const auto &ci = layout.curves[i], &cj = layout.curves[j];
+      const auto crease = CGAL::Surface_mesh_patch_layout::Layout_curve_type::CREASE;
+      if(ci.type == crease && cj.type == crease && ci.edge == cj.edge && ci.side != cj.side) continue;
       if(!CGAL::do_overlap(grown(boxes[i]), boxes[j])) continue;
       for(const K::Segment_3& a : segments[i])
       {

@@ -149,6 +149,28 @@ foreach(p k_max k_min dmin_x dmin_y dmin_z)
   endif()
 endforeach()
 
+# creases: a box without fillets is six faces, twelve creases, eight corners; at 180
+# degrees there are no creases
+file(COPY "${DATA}/small_sharp_box.off" DESTINATION "${WORK}")
+expect_exit(0 "${TOOL}" "${WORK}/small_sharp_box.off" --quiet --report "${WORK}/sharp.json")
+file(READ "${WORK}/sharp.json" sharp)
+string(JSON creases GET "${sharp}" feature_graph creases)
+string(JSON corners GET "${sharp}" feature_graph corners)
+string(JSON fillets GET "${sharp}" patch_layout fillets)
+string(JSON first_type GET "${sharp}" curves 0 type)
+string(JSON first_regions LENGTH "${sharp}" curves 0 regions)
+if(NOT creases EQUAL 12 OR NOT corners EQUAL 8 OR NOT fillets EQUAL 0 OR NOT first_type STREQUAL "crease" OR NOT first_regions EQUAL 2)
+  message(FATAL_ERROR "sharp box: ${creases} creases, ${corners} corners, ${fillets} fillets, first curve ${first_type} with ${first_regions} regions")
+endif()
+expect_exit(0 "${TOOL}" "${WORK}/small_sharp_box.off" --quiet --sharpness-angle 180 --report "${WORK}/sharp180.json")
+file(READ "${WORK}/sharp180.json" sharp180)
+string(JSON creases180 GET "${sharp180}" feature_graph creases)
+if(NOT creases180 EQUAL 0)
+  message(FATAL_ERROR "--sharpness-angle 180 found ${creases180} creases")
+endif()
+expect_exit(2 "${TOOL}" "${WORK}/small_sharp_box.off" --sharpness-angle 0)
+expect_exit(2 "${TOOL}" "${WORK}/small_sharp_box.off" --sharpness-angle 200)
+
 # bad arguments: exit 2
 expect_exit(2 "${TOOL}")
 expect_exit(2 "${TOOL}" --no-such-flag "${WORK}/demo_box.off")

@@ -9,6 +9,7 @@
 #include "tool_options.h"
 
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/detect_creases.h>
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
 #include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
@@ -84,6 +85,7 @@ struct Curvature_result
 {
   double ball_radius = 0;
   std::vector<Curvatures> vertex, face; // indexed by vertex / face index
+  std::vector<bool> crease;             // by edge index
 };
 
 Curvature_result compute_curvatures(const Mesh& mesh, const Tool_options& o)
@@ -97,7 +99,14 @@ Curvature_result compute_curvatures(const Mesh& mesh, const Tool_options& o)
   const auto parallel = CGAL::parameters::concurrency_tag(CGAL::Parallel_if_available_tag());
   r.ball_radius = o.ball_radius ? PL::estimate_vertex_principal_curvatures(mesh, vcm, parallel.ball_radius(*o.ball_radius))
                                 : PL::estimate_vertex_principal_curvatures(mesh, vcm, parallel);
-  PL::average_principal_curvatures_per_face(mesh, vcm, fcm);
+  // the creases first: the face curvatures do not cross them
+  r.crease.assign(mesh.number_of_edges(), false);
+  auto creases = boost::make_iterator_property_map(r.crease.begin(), get(boost::edge_index, mesh));
+  const bool any_crease = o.sharpness_angle < 180 &&
+                          PL::detect_creases(mesh, creases, CGAL::parameters::sharpness_angle(o.sharpness_angle)) > 0;
+  if(!any_crease) PL::average_principal_curvatures_per_face(mesh, vcm, fcm);
+  else if(o.ball_radius) PL::estimate_face_principal_curvatures(mesh, fcm, parallel.ball_radius(*o.ball_radius).edge_is_feature_map(creases));
+  else PL::estimate_face_principal_curvatures(mesh, fcm, parallel.edge_is_feature_map(creases));
   return r;
 }
 
@@ -114,7 +123,8 @@ Feature_graph_result compute_regions(const Mesh& mesh, const Curvature_result& c
   auto region_map = boost::make_iterator_property_map(r.region.begin(), get(boost::face_index, mesh));
   auto fcm = boost::make_iterator_property_map(c.face.begin(), get(boost::face_index, mesh));
   // only the thresholds the user gave are passed: the others take the library defaults
-  auto np = CGAL::parameters::face_curvature_map(fcm);
+  auto creases = boost::make_iterator_property_map(c.crease.begin(), get(boost::edge_index, mesh));
+  auto np = CGAL::parameters::face_curvature_map(fcm).edge_is_feature_map(creases);
   if(o.tau && o.t) r.graph = PL::compute_feature_graph(mesh, region_map, np.flatness_threshold(*o.tau).stability_threshold(*o.t));
   else if(o.tau)   r.graph = PL::compute_feature_graph(mesh, region_map, np.flatness_threshold(*o.tau));
   else if(o.t)     r.graph = PL::compute_feature_graph(mesh, region_map, np.stability_threshold(*o.t));
@@ -260,6 +270,8 @@ void write_feature_graph(Json_writer& j, const Feature_graph& g)
   j.field("edges", (unsigned long)g.number_of_feature_edges());
   j.field("nodes", (unsigned long)g.nodes.size());
   j.field("border_edges", (unsigned long)border_edges);
+  j.field("creases", (unsigned long)g.number_of_creases());
+  j.field("corners", (unsigned long)g.number_of_corners());
   j.field("curved_walls", (unsigned long)g.curved_walls);
   j.end_object();
 }
@@ -293,7 +305,8 @@ void write_layout_curves(Json_writer& j, const Mesh& mesh, const Layout& layout)
   for(std::size_t line = 0; line < layout.curves.size(); ++line)
   {
     const Layout::Curve& c = layout.curves[line];
-    if(c.type == PL::Layout_curve_type::BORDER) continue; // reported with the feature graph
+    // reported with the feature graph
+    if(c.type == PL::Layout_curve_type::BORDER || c.type == PL::Layout_curve_type::CREASE) continue;
     j.begin_object();
     if(c.type == PL::Layout_curve_type::OFFSET)
     {
@@ -326,9 +339,9 @@ void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g, cons
   {
     std::vector<K::Point_3> edge_points;
     for(vertex_descriptor v : g.edge_vertices(e, mesh)) edge_points.push_back(mesh.point(v));
-    if(g.edges[e].is_border())
+    if(g.edges[e].is_border() || g.edges[e].crease)
     {
-      write_edge_curve(j, g, e, "border", edge_points, nullptr);
+      write_edge_curve(j, g, e, g.edges[e].crease ? "crease" : "border", edge_points, nullptr);
       continue;
     }
     std::vector<K::Point_3> smoothed;
@@ -369,6 +382,7 @@ void write_report(const std::string& path, const Tool_options& o, const tool::In
   j.field("smoothing_steps", (unsigned long)(o.smoothing_steps ? *o.smoothing_steps : 200));
   j.field("convolution_support", 0.5);
   j.field("node_split_angle", 120.);
+  j.field("sharpness_angle", o.sharpness_angle);
   j.end_object();
   write_feature_graph(j, fg.graph);
   j.key("patch_layout").begin_object();
@@ -419,7 +433,8 @@ int run(const Tool_options& o)
               << " isolated vertices removed\n";
   }
   std::cout << "feature graph: " << fg.graph.regions.size() << " faces, "
-            << fg.graph.number_of_feature_edges() << " edges, " << fg.graph.nodes.size() << " nodes"
+            << fg.graph.number_of_feature_edges() << " edges (" << fg.graph.number_of_creases() << " creases), "
+            << fg.graph.nodes.size() << " nodes (" << fg.graph.number_of_corners() << " corners)"
             << "\npatch layout: " << layout.number_of_cells(PL::Cell_type::FACE_PATCH) << " face patches, "
             << layout.number_of_cells(PL::Cell_type::FILLET) << " fillets, "
             << layout.number_of_cells(PL::Cell_type::NODE_PATCH) << " node patches"

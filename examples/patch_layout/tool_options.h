@@ -27,6 +27,7 @@ struct Tool_options
   std::optional<double> ball_radius; // --curvature-radius
   std::optional<double> tau;         // --tau
   std::optional<double> t;           // --t
+  double sharpness_angle = 20;       // --sharpness-angle
   std::optional<std::size_t> smoothing_steps; // --smoothing-steps
   bool raw_feature_curves = false;   // --raw-feature-curves
   std::string curves_txt;            // --curves
@@ -39,7 +40,7 @@ inline const char* usage_text()
 {
   return
     "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curves CURVES.polylines.txt]\n"
-    "                    [--tau X] [--t X] [--smoothing-steps N] [--no-cut] [--quiet] [--help]\n"
+    "                    [--tau X] [--t X] [--sharpness-angle DEG] [--smoothing-steps N] [--no-cut] [--quiet] [--help]\n"
     "                    [--curvature CURV.ply] [--raw-feature-curves] [--curvature-radius R]\n"
     "\n"
     "Computes the patch layout of the triangle mesh INPUT (OFF, OBJ, PLY or STL).\n"
@@ -56,6 +57,8 @@ inline const char* usage_text()
     "                          (default: derived from the curvature distribution)\n"
     "  --t X                   stability threshold: free faces with |k_max - k_min| < X are\n"
     "                          unstable (default: half the typical blend curvature)\n"
+    "  --sharpness-angle DEG   creases: edges whose faces turn by at least DEG degrees and the\n"
+    "                          surface beside them as much (default 20; 180: no creases)\n"
     "  --smoothing-steps N     largest number of smoothing steps per feature curve (default 200)\n"
     "  --raw-feature-curves    also report the edge-based feature curves, as type feature_raw\n"
     "  --curvature-radius R    radius of the curvature neighbourhood (default: the mean edge length\n"
@@ -101,6 +104,11 @@ inline Tool_options parse_tool_options(int argc, char** argv)
     else if(a == "--curvature-radius") o.ball_radius = parse_positive_number(a, need_value(i));
     else if(a == "--tau") o.tau = parse_positive_number(a, need_value(i));
     else if(a == "--t") o.t = parse_positive_number(a, need_value(i));
+    else if(a == "--sharpness-angle")
+    {
+      o.sharpness_angle = parse_positive_number(a, need_value(i));
+      if(o.sharpness_angle > 180) throw Usage_error("--sharpness-angle expects degrees in (0, 180]");
+    }
     else if(a == "--smoothing-steps") o.smoothing_steps = parse_count(a, need_value(i));
     else if(a == "--raw-feature-curves") o.raw_feature_curves = true;
     else if(a == "--curves") o.curves_txt = need_value(i);

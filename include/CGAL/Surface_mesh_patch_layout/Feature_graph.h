@@ -26,10 +26,14 @@ nodes, its edges and its regions (the faces of the graph).
 
 - A *node* is a mesh vertex where more than two regions meet, or where a region
   boundary reaches the mesh border (more precisely: a vertex with three or more incident
-  region-boundary mesh edges, or a border vertex with at least one).
+  region-boundary mesh edges, a border vertex with at least one, or a vertex where a
+  crease boundary edge meets a blend one).
 - An *edge* is a maximal chain of mesh halfedges between two regions, from node to node;
   a boundary with no node on it is a closed edge (a loop). Two regions may share several
-  edges. Chains along the mesh border are *border edges*, with no right region.
+  edges. Chains along the mesh border are *border edges*, with no right region. An edge
+  is a *crease* where the two regions meet at a sharp (C0) edge of the part, a *blend*
+  where a fillet lies between them; where one region boundary changes from one kind to
+  the other, the vertex is a node.
 - A *region* knows its initial (flat) faces and its boundary cycles, one per boundary
   component (a region with holes has several), as sequences of edge uses.
 
@@ -70,6 +74,9 @@ public:
     std::size_t right_region = none;    ///< `none` for a border edge
     std::size_t source_node = none;     ///< node at the source of the first halfedge, `none` if closed
     std::size_t target_node = none;     ///< node at the target of the last halfedge, `none` if closed
+    /// The two regions meet at a crease (a C0 edge of the part: every mesh edge of the
+    /// chain is a crease) rather than at a blend between them.
+    bool crease = false;
 
     bool is_closed() const { return source_node == none; } ///< a loop without nodes
     bool is_border() const { return right_region == none; } ///< on the mesh border
@@ -100,6 +107,12 @@ public:
   /// and the initial faces.
   std::vector<std::size_t> face_regions;
 
+  /// The creases the regions were made with: one halfedge of every mesh edge that is a
+  /// crease. Those between two regions are the halfedges of the crease edges; the others
+  /// lie inside a region (where two fillets meet at a sharp edge, or a sharp edge fades
+  /// out into a smooth one). Filled by `compute_feature_graph()`. The layout is built on
+  /// the mesh cut along the crease edges.
+  std::vector<halfedge_descriptor> creases;
   /// The flatness threshold `tau` the regions were made with (0 if the partition was given).
   double flatness_threshold = 0;
   /// The stability threshold `t` the regions were grown with (0 if the partition was given).
@@ -107,10 +120,29 @@ public:
   /// The number of regions grown from a curved wall (see `detect_initial_regions()`).
   std::size_t curved_walls = 0;
 
-  /// The number of edges between two regions (border edges not counted).
+  /// The number of edges between two regions (border edges not counted), creases included.
   std::size_t number_of_feature_edges() const
   {
     return std::size_t(std::count_if(edges.begin(), edges.end(), [](const Edge& e) { return !e.is_border(); }));
+  }
+  /// The number of corners: nodes where creases meet and no blend (mesh border edges
+  /// aside). A corner is a point of the layout, with no node patch.
+  std::size_t number_of_corners() const
+  {
+    std::size_t corners = 0;
+    for(const Node& n : nodes)
+    {
+      bool crease = false, blend = false;
+      for(std::size_t e : n.edges)
+        if(!edges[e].is_border()) (edges[e].crease ? crease : blend) = true;
+      corners += crease && !blend;
+    }
+    return corners;
+  }
+  /// The number of edges that are creases.
+  std::size_t number_of_creases() const
+  {
+    return std::size_t(std::count_if(edges.begin(), edges.end(), [](const Edge& e) { return e.crease; }));
   }
 
   /// The mesh vertices along edge `e`, from its source node to its target node (for a

@@ -32,7 +32,8 @@ enum class Layout_curve_type : unsigned char
 {
   OFFSET = 0, ///< between a face patch and a fillet: a feature edge shifted into a region
   NODE = 1,   ///< between a fillet (or a face patch, at a split offset node) and a node patch
-  BORDER = 2  ///< a piece of the mesh border
+  BORDER = 2, ///< a piece of the mesh border
+  CREASE = 3  ///< one side of a crease of the feature graph, on its mesh edges: it bounds the cells of that side
 };
 
 /*!
@@ -66,13 +67,17 @@ struct Patch_layout
   struct Curve
   {
     Layout_curve_type type = Layout_curve_type::OFFSET; ///< offset, node or border curve
-    std::size_t edge = none;   ///< OFFSET and BORDER: the feature-graph edge; NODE: the edge it crosses (none at a split)
-    std::size_t side = 0;      ///< OFFSET: 0 into the left region of the edge, 1 into the right one
-    /// OFFSET and BORDER: the region it lies in; NODE: the face patch it closes off (at a
+    std::size_t edge = none;   ///< OFFSET, BORDER and CREASE: the feature-graph edge; NODE: the edge it crosses (none at a split)
+    std::size_t side = 0;      ///< OFFSET: 0 into the left region of the edge, 1 into the right one; CREASE: the side of the edge it bounds
+    /// OFFSET, BORDER and CREASE: the region it lies in (a BORDER or CREASE curve runs with it
+    /// on its left); NODE: the face patch it closes off (at a
     /// split offset node, a rounded corner, or beside an edge not offset on that side:
     /// its other side is then the fillet of `edge`, or the node patch if `edge` is none),
     /// none for a node curve between a fillet and a node patch
     std::size_t region = none;
+    /// BORDER and CREASE: the feature edge whose fillet it bounds, where the fillet ends on
+    /// the border or on the crease (`region` is then none); none where it bounds a face patch
+    std::size_t fillet = none;
     std::size_t node = none;   ///< NODE: the node it surrounds
     std::size_t start = none;  ///< offset node at its first vertex (none for a closed curve)
     std::size_t end = none;    ///< offset node at its last vertex (none for a closed curve)

@@ -8,19 +8,47 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_COMPUTE_FEATURE_GRAPH_H
 
 #include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/detect_creases.h>
 #include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/build_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/crease_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/region_growing.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_patch_layout {
+namespace internal {
+
+// Steps 1 and 2 where the regions must not cross the creases `crease` (by edge index):
+// the curvatures and the face neighbours of the mesh cut along them.
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap, class NamedParameters>
+Flat_parts flat_parts_beside_creases(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim,
+                                     const std::vector<char>& crease, const NamedParameters& np)
+{
+  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
+  const Crease_cut<TriangleMesh> cut = cut_along_creases(tm, vpm, fim, [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
+    return crease[get(eim, edge(h, tm))] != 0;
+  });
+  std::vector<Face_k> curvature;
+  if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::face_curvature_map_t>::value)
+    curvature = face_curvatures_of<Face_k>(tm, np);
+  else
+  {
+    std::vector<Stored_frame> frames;
+    curvatures_beside_creases(cut, np, frames);
+    curvature.assign(frames.begin(), frames.end());
+  }
+  return flat_parts(tm, vpm, fim, np, std::move(curvature), Face_adjacency(cut.mesh, get(boost::face_index, cut.mesh)));
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgSurfaceMeshPatchLayoutRef
@@ -32,13 +60,36 @@ initial faces. Takes the named parameters of `estimate_vertex_principal_curvatur
 `detect_initial_regions()` and `grow_regions()`; the thresholds used are stored in the
 graph.
 
+Creases first: the mesh edges where the part has a sharp (C0) edge, found with
+`detect_creases()` at `sharpness_angle`, or given as an `edge_is_feature_map`. No region
+grows across a crease, and the curvatures are those of the mesh cut open along the
+creases (see `estimate_face_principal_curvatures()`), so that the faces beside a crease
+are as flat as the rest of their plane. Where two regions meet at creases, the graph's
+edge there is a crease (`Feature_graph::Edge::crease`); where a region boundary changes
+from crease to blend, the vertex is a node. A blend narrower than the mesh resolves (one
+triangle across) is a crease of the mesh, or two (see `detect_creases()`): its faces
+then join the regions on either side, or become a narrow region of their own. A crease
+that does not end up between two regions (one that ends inside a face) is not an edge of
+the graph.
+
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`
 
 \cgalNamedParamsBegin
+  \cgalParamNBegin{sharpness_angle}
+    \cgalParamDescription{the least angle, in degrees, between the normals of the two faces of a crease (see
+      `detect_creases()`); 180 finds none}
+    \cgalParamType{`double` in (0, 180]}
+    \cgalParamDefault{20}
+  \cgalParamNEnd
+  \cgalParamNBegin{edge_is_feature_map}
+    \cgalParamDescription{the creases, given instead of detected: a property map from edges to `bool`}
+    \cgalParamDefault{those of `detect_creases()` at `sharpness_angle`}
+  \cgalParamNEnd
   \cgalParamNBegin{face_curvature_map}
-    \cgalParamDescription{the face curvatures}
-    \cgalParamDefault{computed with `estimate_face_principal_curvatures()`}
+    \cgalParamDescription{the face curvatures (with creases, they should not cross them: see
+      `estimate_face_principal_curvatures()`)}
+    \cgalParamDefault{computed with `estimate_face_principal_curvatures()` on the mesh cut along the creases}
   \cgalParamNEnd
   \cgalParamNBegin{flatness_threshold}
     \cgalParamDescription{`tau`, see `detect_initial_regions()`}
@@ -56,7 +107,8 @@ graph.
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\throws Invalid_input for a mesh that is empty, not triangulated or has non-finite coordinates
+\throws Invalid_input for a mesh that is empty, not triangulated or has non-finite coordinates, and for
+`sharpness_angle` outside (0, 180]
 */
 template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
 Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRegionMap region,
@@ -67,7 +119,12 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  internal::Flat_parts flat = internal::flat_parts(tm, vpm, fim, np, "compute_feature_graph");
+  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
+  internal::check_input_mesh(tm, vpm, "compute_feature_graph");
+  const std::vector<char> crease = internal::crease_flags_of(tm, vpm, np, "compute_feature_graph");
+  const bool has_creases = std::find(crease.begin(), crease.end(), char(1)) != crease.end();
+  internal::Flat_parts flat = has_creases ? internal::flat_parts_beside_creases(tm, vpm, fim, crease, np)
+                                          : internal::flat_parts(tm, vpm, fim, np, "compute_feature_graph");
   const double tau = flat.tau;
   // growing keeps the labels of the initial faces: one bit tells them apart afterwards
   std::vector<bool> initial(flat.label.size());
@@ -78,10 +135,14 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
     tm, vpm, fim, flat.adjacency, flat.curvature, std::move(flat.area), n_initial, np, label);
   internal::Face_adjacency().swap(flat.adjacency);
 
-  Feature_graph<TriangleMesh> graph = internal::build_feature_graph(tm, fim, std::move(label), grown.count);
+  Feature_graph<TriangleMesh> graph = internal::build_feature_graph(
+    tm, fim, std::move(label), grown.count,
+    [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) { return crease[get(eim, edge(h, tm))] != 0; });
   graph.flatness_threshold = tau;
   graph.stability_threshold = grown.stability_threshold;
   graph.curved_walls = flat.curved_walls;
+  for(auto e : edges(tm))
+    if(crease[get(eim, e)]) graph.creases.push_back(halfedge(e, tm));
   for(auto f : faces(tm))
   {
     const std::size_t i = get(fim, f), r = graph.face_regions[i];

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/layout_beside_creases.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/layout_builder.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/layout_context.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
@@ -35,6 +36,39 @@ template <class T, class A> struct is_vector<std::vector<T, A>> : std::true_type
 } // namespace internal
 
 namespace internal {
+
+// The layout of a graph with creases, built on the mesh cut along them (see
+// layout_beside_creases.h), with the curvatures of that mesh unless the caller gives them.
+template <class ConcurrencyTag, class TriangleMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap, class FT,
+          class NamedParameters>
+Patch_layout<TriangleMesh, FT> layout_beside_creases(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
+                                                     const Feature_graph<TriangleMesh>& graph,
+                                                     const std::vector<Feature_curve<TriangleMesh, FT>>& feature_curves,
+                                                     const NamedParameters& np, double support, double split_angle)
+{
+  typedef typename Crease_cut<TriangleMesh>::Mesh Cut_mesh;
+  typedef typename Crease_cut<TriangleMesh>::Kernel Cut_kernel;
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+  const Graph_beside_creases<TriangleMesh> beside = graph_beside_creases(tm, vpm, vim, fim, him, graph);
+  const Cut_mesh& mesh = beside.cut.mesh;
+  const auto cut_curves = feature_curves_beside_creases(beside, graph, feature_curves, fim);
+  std::vector<Face_k> curvature;
+  if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::face_curvature_map_t>::value)
+    curvature = face_curvatures_of<Face_k>(tm, np);
+  else
+  {
+    std::vector<Stored_frame> frames;
+    curvatures_beside_creases(beside.cut, np, frames);
+    curvature.assign(frames.begin(), frames.end());
+  }
+  const auto cut_vpm = get(CGAL::vertex_point, mesh);
+  const Projection_for<Cut_mesh, parameters::Default_named_parameters> projection(mesh, cut_vpm);
+  typedef Layout_context<Cut_mesh, std::decay_t<decltype(cut_vpm)>, typename boost::property_map<Cut_mesh, boost::vertex_index_t>::const_type,
+                         typename boost::property_map<Cut_mesh, boost::face_index_t>::const_type, Cut_kernel, FT> Context;
+  const Context context(mesh, cut_vpm, get(boost::vertex_index, mesh), get(boost::face_index, mesh), beside.graph, cut_curves,
+                        curvature, projection);
+  return layout_on_input(tm, him, graph, beside, build_patch_layout<ConcurrencyTag>(context, support, split_angle));
+}
 
 // compute_patch_layout(), with the projection of the caller if it gives one
 template <class TriangleMesh, class FT, class NamedParameters>
@@ -63,6 +97,8 @@ Patch_layout<TriangleMesh, FT> compute_patch_layout_impl(const TriangleMesh& tm,
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   if(!graph.face_regions.empty() && graph.face_regions.size() != num_faces(tm))
     throw Invalid_input("compute_patch_layout: the graph's face_regions do not have one region per face of the mesh");
+  if(graph.number_of_creases() > 0)
+    return layout_beside_creases<Concurrency_tag>(tm, vpm, vim, fim, graph, feature_curves, np, support, split_angle * M_PI / 180);
   std::optional<Projection_for<TriangleMesh, NamedParameters>> own_projection;
   const auto& projection = shared_projection ? *shared_projection : own_projection.emplace(tm, vpm);
   typedef Layout_context<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>,
@@ -149,6 +185,19 @@ feature curves:
    and the corner of each is where the tangency lines of the edges beyond it meet.
 
 Border edges (on an open mesh) are kept as border curves of the face patches they bound.
+Where a fillet ends on the border (a single feature edge reaches it at a node), each of
+its sides ends where the border enters the flat part of its region, and the pieces of
+border between those points and the node bound the fillet: no node patch is made there.
+
+Creases (edges of the graph with `Feature_graph::Edge::crease`) get no fillet and no
+offset curve. The layout is built on the mesh cut open along them, where each crease is a
+border, and told in terms of `tm`: each side of a crease is a curve of type
+`Layout_curve_type::CREASE` on the crease's mesh edges (cut at the nodes on it), which
+bounds the face patch of its region, or the fillet that ends there. A fillet that ends at
+a crease thus ends on it, as at the border; where only creases meet (a corner of a box
+without fillets), the crease curves meet at one offset node at the corner's vertex and
+there is no node patch. Without a `face_curvature_map`, the curvatures are those of the
+cut mesh.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 
@@ -221,7 +270,19 @@ compute_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& 
     const auto fim = CGAL::get_initialized_face_index_map(tm, np);
     std::vector<Principal_curvatures<GT>> curvature(num_faces(tm));
     const auto fcm = boost::make_iterator_property_map(curvature.begin(), fim);
-    estimate_face_principal_curvatures(tm, fcm, np);
+    if(graph.number_of_creases() > 0) // those of either side of each crease
+    {
+      const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+      const std::vector<char> crease = internal::creases_of_graph(tm, him, graph);
+      const auto cut = internal::cut_along_creases(tm, vpm, fim, [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
+        return crease[get(him, h)] != 0;
+      });
+      std::vector<internal::Stored_frame> frames;
+      internal::curvatures_beside_creases(cut, np, frames);
+      for(auto f : faces(tm)) put(fcm, f, internal::to_principal_curvatures<GT>(frames[get(fim, f)].frame()));
+    }
+    else
+      estimate_face_principal_curvatures(tm, fcm, np);
     const auto np_with_curvatures = np.face_curvature_map(fcm);
     typedef std::decay_t<decltype(np_with_curvatures)> NP2;
     static_assert(std::is_same<internal::Projection_for<TriangleMesh, NP2>, internal::Projection_for<TriangleMesh, NamedParameters>>::value,

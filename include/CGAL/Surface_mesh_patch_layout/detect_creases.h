@@ -14,12 +14,14 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Union_find.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,13 @@ constexpr double crease_side_ratio = 2.5;
 constexpr double certain_crease_angle = 60;
 // Degrees: an edge within this of the direction of a crease it meets at a vertex runs on from it.
 constexpr double crease_continuation = 30;
+// A candidate turns by at least this many times the median turn of the mesh's edges
+// (the turn noise gives an edge inside a face).
+constexpr double crease_above_noise = 3;
+// ... and an edge is a crease by its turn alone only if that is this many times the median.
+constexpr double crease_certain_above_noise = 6;
+// Mean edge lengths: the least length of a chain of creases.
+constexpr double crease_least_chain = 6;
 
 inline double angle_between(const Vec3& a, const Vec3& b)
 {
@@ -69,11 +78,11 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
   for(auto e : edges(tm)) mean_edge += distance(point(source(halfedge(e, tm), tm)), point(target(halfedge(e, tm), tm)));
   mean_edge /= double((std::max<std::size_t>)(1, num_edges(tm)));
 
-  // the candidates: edges whose two faces turn by the angle or more
-  const double candidate_angle = sharpness_angle * M_PI / 180;
-  std::vector<char> candidate(num_edges(tm), 0);
+  // the turn of every edge between its two faces
   std::vector<double> turn(num_edges(tm), 0.);
   std::vector<edge_descriptor> edge_of(num_edges(tm));
+  std::vector<double> turns;
+  turns.reserve(num_edges(tm));
   for(auto e : edges(tm))
   {
     const std::size_t i = get(eim, e);
@@ -84,8 +93,22 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
     const Vec3 &nf = normal[get(fim, f)], &ng = normal[get(fim, g)];
     if(squared_norm(nf) == 0 || squared_norm(ng) == 0) continue;
     turn[i] = angle_between(nf, ng);
-    candidate[i] = turn[i] >= candidate_angle;
+    turns.push_back(turn[i]);
   }
+  // The candidates: edges whose two faces turn by the angle or more, and by more than
+  // noise makes them turn. On a CAD part most edges lie inside its faces, so that the
+  // median turn is that of noise (zero on a clean mesh); where it reaches the angle, the
+  // mesh is coarse (a box of twelve triangles, a cylinder of a few strips), not noisy.
+  double noise_turn = 0;
+  if(!turns.empty())
+  {
+    std::nth_element(turns.begin(), turns.begin() + std::ptrdiff_t(turns.size() / 2), turns.end());
+    noise_turn = turns[turns.size() / 2];
+    if(noise_turn >= sharpness_angle * M_PI / 180) noise_turn = 0;
+  }
+  const double candidate_angle = (std::max)(sharpness_angle * M_PI / 180, crease_above_noise * noise_turn);
+  std::vector<char> candidate(num_edges(tm), 0);
+  for(std::size_t i = 0; i < turn.size(); ++i) candidate[i] = turn[i] >= candidate_angle;
 
   // The normal of the surface one to `crease_reach` mean edge lengths from the middle of
   // the edge of h on the side of face(h), along the straightest geodesic perpendicular to
@@ -116,6 +139,11 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
     if(squared_norm(sum) == 0) sum = normal[get(fim, path.points.back().location.first)];
     return normalized(sum);
   };
+  // An edge that turns by `certain_crease_angle` is a crease whatever its sides, unless
+  // noise makes edges turn that much (a median turn above a sixth of it): the surface
+  // must then turn between its sides too.
+  const double certain_angle = certain_crease_angle * M_PI / 180;
+  const bool certain_beyond_noise = certain_angle >= crease_certain_above_noise * noise_turn;
   std::vector<char> crease(num_edges(tm), 0);
   for(std::size_t i = 0; i < crease.size(); ++i)
   {
@@ -125,9 +153,38 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
     const double far = angle_between(left, right);
     // each face turns against its own side much less than across the edge
     const double side = (std::max)(angle_between(normal[get(fim, face(h, tm))], left), angle_between(normal[get(fim, face(o, tm))], right));
-    crease[i] = turn[i] >= certain_crease_angle * M_PI / 180 ||
-                (far >= candidate_angle && turn[i] >= crease_concentration * far && turn[i] >= crease_side_ratio * side);
+    const bool certain = turn[i] >= certain_angle && (certain_beyond_noise || far >= candidate_angle);
+    crease[i] = certain || (far >= candidate_angle && turn[i] >= crease_concentration * far && turn[i] >= crease_side_ratio * side);
   }
+
+  // A C0 edge of a part runs for many mesh edges; noise in a fillet turns a few edges
+  // here and there. The creases that meet at vertices form chains: a chain shorter than
+  // `crease_least_chain` mean edge lengths is not a crease. Applied to the creases the
+  // tests above found, before they are run on (so that a chain of noise is not run on
+  // along the candidates noise makes around it), and again after.
+  auto drop_short_chains = [&]() {
+    CGAL::Union_find<std::size_t> chains;
+    std::vector<typename CGAL::Union_find<std::size_t>::handle> chain_of(crease.size());
+    std::vector<typename CGAL::Union_find<std::size_t>::handle> at_vertex(num_vertices(tm));
+    std::vector<char> has_vertex(num_vertices(tm), 0);
+    for(std::size_t i = 0; i < crease.size(); ++i)
+    {
+      if(!crease[i]) continue;
+      chain_of[i] = chains.make_set(i);
+      for(vertex_descriptor v : {source(edge_of[i], tm), target(edge_of[i], tm)})
+      {
+        const std::size_t vi = get(vim, v);
+        if(has_vertex[vi]) chains.unify_sets(chain_of[i], at_vertex[vi]);
+        else { has_vertex[vi] = 1; at_vertex[vi] = chain_of[i]; }
+      }
+    }
+    std::map<std::size_t, double> chain_length; // by the chain's representative edge
+    auto length_of = [&](std::size_t i) { const halfedge_descriptor h = halfedge(edge_of[i], tm); return distance(point(source(h, tm)), point(target(h, tm))); };
+    for(std::size_t i = 0; i < crease.size(); ++i) if(crease[i]) chain_length[*chains.find(chain_of[i])] += length_of(i);
+    for(std::size_t i = 0; i < crease.size(); ++i)
+      if(crease[i] && chain_length[*chains.find(chain_of[i])] < crease_least_chain * mean_edge) crease[i] = 0;
+  };
+  drop_short_chains();
 
   // Near a corner where creases meet, or where noise turns a face, the geodesics of an
   // edge can end beyond another crease. A candidate that runs on from the end of a crease
@@ -159,7 +216,35 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
     for(std::size_t i : runs_on) { crease[i] = 1; add_at_ends(i); }
     added = !runs_on.empty();
   }
+  drop_short_chains();
   return crease;
+}
+
+// The creases a stage of the pipeline works with, by edge index (the `edge_index_map` of
+// `np`): the caller's `edge_is_feature_map`, or those detect_creases() finds at
+// `sharpness_angle` (none at 180 degrees). `where` names the caller in errors.
+template <class TriangleMesh, class VertexPointMap, class NamedParameters>
+std::vector<char> crease_flags_of(const TriangleMesh& tm, VertexPointMap vpm, const NamedParameters& np, const char* where)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
+  std::vector<char> crease(num_edges(tm), 0);
+  if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::edge_is_feature_t>::value)
+  {
+    const auto given = get_parameter(np, internal_np::edge_is_feature);
+    for(auto e : edges(tm)) crease[get(eim, e)] = get(given, e) ? 1 : 0;
+    return crease;
+  }
+  else
+  {
+    const double angle = choose_parameter(get_parameter(np, internal_np::sharpness_angle), 20.);
+    if(!(angle > 0) || !(angle <= 180))
+      throw Invalid_input(std::string(where) + ": sharpness_angle must be in (0, 180] degrees, not " + std::to_string(angle));
+    if(angle >= 180) return crease;
+    return crease_flags(tm, vpm, CGAL::get_initialized_vertex_index_map(tm, np), CGAL::get_initialized_face_index_map(tm, np),
+                        eim, angle);
+  }
 }
 
 } // namespace internal
@@ -195,8 +280,12 @@ to 9 % of an edge, about one edge in two thousand where the fillets are four edg
 one in 150 where they are seven or more (the reach then covers a smaller part of the
 fillet's turn).
 
-This is the first step of handling sharp edges in the layout; the later steps
-(`compute_feature_graph()`, `compute_patch_layout()`) do not read the creases yet.
+Last, creases that meet at vertices form chains; a chain shorter than six mean edge
+lengths is dropped (a C0 edge of a part runs for many mesh edges, noise turns a few).
+
+`compute_feature_graph()` calls this function (or takes the creases as its
+`edge_is_feature_map`): no region grows across a crease, and the layout's curves there
+are the creases themselves.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam EdgeIsCreaseMap a model of `WritablePropertyMap` from edges to `bool`

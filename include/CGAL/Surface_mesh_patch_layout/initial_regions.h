@@ -192,17 +192,18 @@ struct Flat_parts
   Face_adjacency adjacency; // the face neighbours the growing walks next
 };
 
-// Step 2 with the named parameters of detect_initial_regions(); `where` names the caller.
+// Step 2 with the named parameters of detect_initial_regions(), on the face curvatures
+// `curvature` and the face neighbours `adjacency` (both by face index; on a mesh with
+// creases, those of the mesh cut along them); `where` names the caller.
 template <class TriangleMesh, class VertexPointMap, class FaceIndexMap, class NamedParameters>
 Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const NamedParameters& np,
-                      const char* where)
+                      std::vector<Face_k> curvature, Face_adjacency adjacency)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  check_input_mesh(tm, vpm, where);
   Flat_parts fp;
-  fp.curvature = face_curvatures_of<Face_k>(tm, np);
-  fp.adjacency = Face_adjacency(tm, fim);
+  fp.curvature = std::move(curvature);
+  fp.adjacency = std::move(adjacency);
   fp.area = face_areas(tm, vpm, fim);
   fp.mean_edge = mean_edge_length(tm, vpm);
   const Curvature_classes classes = face_curvature_classes(fp.curvature, fp.area, fp.mean_edge);
@@ -230,6 +231,15 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   fp.curved_walls = walls.count;
   fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label, exact, walls.face);
   return fp;
+}
+
+// Step 2 on the curvatures and the neighbours of the faces of `tm` itself.
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap, class NamedParameters>
+Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const NamedParameters& np,
+                      const char* where)
+{
+  check_input_mesh(tm, vpm, where);
+  return flat_parts(tm, vpm, fim, np, face_curvatures_of<Face_k>(tm, np), Face_adjacency(tm, fim));
 }
 
 } // namespace internal

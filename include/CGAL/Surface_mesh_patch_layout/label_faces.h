@@ -92,7 +92,8 @@ std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh&
         if(c.side == 1) std::swap(left, right);
         break;
       case Layout_curve_type::BORDER:
-        left = find(face_patch_of_region, c.region);
+      case Layout_curve_type::CREASE:
+        left = c.fillet != none ? find(fillet_of_edge, c.fillet) : find(face_patch_of_region, c.region);
         break;
       case Layout_curve_type::NODE:
         left = c.region != none && c.edge != none ? find(fillet_of_edge, c.edge) : find(node_patch_of_node, c.node);
@@ -121,9 +122,9 @@ std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh&
 // face at all, the face patch of the first region without cells. `source` maps each face
 // of `tm` to the index of the face of the graph's mesh it lies in (the identity, or the
 // input face of a face of the cut mesh).
-template <class TriangleMesh, class FT, class LabelMap, class SourceMap>
+template <class TriangleMesh, class FT, class LabelMap, class SourceMap, class Across>
 void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
-                           const Patch_layout<TriangleMesh, FT>& layout, LabelMap label, SourceMap source)
+                           const Patch_layout<TriangleMesh, FT>& layout, LabelMap label, SourceMap source, const Across& across)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::face_descriptor face_descriptor;
@@ -144,6 +145,12 @@ void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleM
   std::vector<std::uint32_t> region(sources, unlabelled);
   for(std::size_t r = 0; r < graph.regions.size(); ++r)
     for(face_descriptor f : graph.regions[r].initial_faces) region[get(source, f)] = std::uint32_t(r);
+  // a region without initial faces (a face too small for a flat part, bounded by creases)
+  // is known by the graph's labels
+  if(graph.face_regions.size() == sources)
+    for(std::size_t i = 0; i < sources; ++i)
+      if(region[i] == unlabelled && graph.regions[graph.face_regions[i]].initial_faces.empty())
+        region[i] = std::uint32_t(graph.face_regions[i]);
   auto region_of = [&](face_descriptor f) -> std::size_t { const std::uint32_t r = region[get(source, f)]; return r == unlabelled ? none : r; };
   for(face_descriptor f : faces(tm))
   {
@@ -157,7 +164,7 @@ void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleM
       stack.pop_back();
       for(halfedge_descriptor h : halfedges_around_face(halfedge(x, tm), tm))
       {
-        const face_descriptor g = face(opposite(h, tm), tm);
+        const face_descriptor g = across(h);
         if(g == GT::null_face() || get(label, g) != unlabelled) continue;
         put(label, g, visiting);
         if(r == none) r = region_of(g);
@@ -188,6 +195,15 @@ void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleM
         if(layout.cells[fp.second].boundary.empty()) { cell = fp.second; break; }
     for(face_descriptor g : component) put(label, g, cell == none ? unlabelled : std::uint32_t(cell));
   }
+}
+
+// The same, across every edge.
+template <class TriangleMesh, class FT, class LabelMap, class SourceMap>
+void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                           const Patch_layout<TriangleMesh, FT>& layout, LabelMap label, SourceMap source)
+{
+  label_unreached_faces(tm, graph, layout, label, source,
+                        [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) { return face(opposite(h, tm), tm); });
 }
 
 // Keeps the largest connected piece of every cell; the other pieces (slivers left where
@@ -281,6 +297,17 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
   auto in_face = [&](const Face_location& l, face_descriptor f) { return geometry.contains(f, l); };
 
   const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, np);
+  // The creases: the mesh edges no flood crosses. A crease curve lies on them, so it
+  // splits no face; the faces on its two sides are told apart by the flood from the
+  // other curves, which stops there.
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+  std::vector<char> on_crease(graph.number_of_creases() > 0 ? num_halfedges(tm) : 0, 0);
+  for(const auto& e : graph.edges)
+    if(e.crease)
+      for(halfedge_descriptor h : e.halfedges) on_crease[get(him, h)] = on_crease[get(him, opposite(h, tm))] = 1;
+  auto across = [&](halfedge_descriptor h) { // the face across h, if the flood may go there
+    return !on_crease.empty() && on_crease[get(him, h)] ? GT::null_face() : face(opposite(h, tm), tm);
+  };
 
   // the pieces of every curve, grouped by face: those of face i are
   // pieces[first_piece[i]] to pieces[first_piece[i + 1]] (an offset per face, not a list)
@@ -289,6 +316,7 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
   for(std::size_t ci = 0; ci < layout.curves.size(); ++ci)
   {
     const auto& c = layout.curves[ci];
+    if(c.type == Layout_curve_type::CREASE) continue;
     const std::size_t left = sides[ci].first, right = sides[ci].second;
     std::size_t failures = 0; // a curve piece the plane cut did not reach: labelled from its ends' faces
     const std::vector<Face_location> path = curve_with_crossings(c.locations, c.closed, geometry, cutter, failures);
@@ -352,12 +380,35 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
     // the uncrossed neighbours take the cell on their side of the shared edge
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
     {
-      const face_descriptor g = face(opposite(h, tm), tm);
+      const face_descriptor g = across(h);
       if(g == GT::null_face() || crossed(g) || label[get(fim, g)] != unlabelled) continue;
       const std::size_t cell = cell_at(f, (P(source(h, tm)) + P(target(h, tm))) * 0.5);
       if(cell == none) continue;
       label[get(fim, g)] = std::uint32_t(cell);
       queue.push_back(g);
+    }
+  }
+  // a crease curve, on mesh edges, labels the uncrossed faces along it on its own side
+  // (its left), as a cut along it would
+  for(std::size_t ci = 0; ci < layout.curves.size(); ++ci)
+  {
+    const auto& c = layout.curves[ci];
+    if(c.type != Layout_curve_type::CREASE || sides[ci].first == none) continue;
+    auto vertex_at = [&](const Face_location& l) {
+      const auto cs = corners(l.first);
+      int best = 0;
+      for(int k = 1; k < 3; ++k) if(CGAL::to_double(l.second[k]) > CGAL::to_double(l.second[best])) best = k;
+      return cs[best];
+    };
+    const std::size_t n = c.locations.size(), segments = c.closed ? n : n - 1;
+    for(std::size_t k = 0; k < segments; ++k)
+    {
+      const auto h = halfedge(vertex_at(c.locations[k]), vertex_at(c.locations[(k + 1) % n]), tm);
+      if(!h.second || is_border(h.first, tm)) continue;
+      const face_descriptor f = face(h.first, tm);
+      if(crossed(f) || label[get(fim, f)] != unlabelled) continue;
+      label[get(fim, f)] = std::uint32_t(sides[ci].first);
+      queue.push_back(f);
     }
   }
   // flood the uncrossed faces
@@ -367,14 +418,14 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
     queue.pop_front();
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
     {
-      const face_descriptor g = face(opposite(h, tm), tm);
+      const face_descriptor g = across(h);
       if(g == GT::null_face() || label[get(fim, g)] != unlabelled || crossed(g)) continue;
       label[get(fim, g)] = label[get(fim, f)];
       queue.push_back(g);
     }
   }
   // faces no curve bounds (a component with no layout curve)
-  label_unreached_faces(tm, graph, layout, boost::make_iterator_property_map(label.begin(), fim), fim);
+  label_unreached_faces(tm, graph, layout, boost::make_iterator_property_map(label.begin(), fim), fim, across);
   auto label_of = [&](face_descriptor f) -> std::uint32_t& { return label[get(fim, f)]; };
   keep_cells_connected(tm, label_of);
   for(face_descriptor f : faces(tm))
@@ -397,7 +448,10 @@ changing the mesh: a face no curve crosses takes the cell it lies in; a face cro
 curves is sampled at 21 points, each taking the cell on its side of the nearest curve
 piece in the face, and takes the cell of most samples. Each curve knows its two cells
 (an offset curve separates its face patch from its fillet, a node curve its fillet or
-face patch from its node patch), so no cell is guessed.
+face patch from its node patch), so no cell is guessed. Crease curves lie on mesh edges
+and split no face: the flood never crosses a crease of the graph, so that the faces on
+its two sides take the cells the other curves give them, or, enclosed by creases only
+(a face of a box without fillets), the face patch of their region.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FacePatchMap a model of `WritablePropertyMap` from faces to `std::size_t` (the index of the cell in `layout.cells`)

@@ -9,6 +9,7 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_PRINCIPAL_CURVATURES_H
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/crease_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
@@ -377,17 +378,11 @@ void average_principal_curvatures_per_face(const TriangleMesh& tm, VertexCurvatu
   }
 }
 
-/*!
-\ingroup PkgSurfaceMeshPatchLayoutRef
+namespace internal {
 
-Convenience: `estimate_vertex_principal_curvatures()` into a temporary vertex map, then
-`average_principal_curvatures_per_face()` into `fcm`. Takes the named parameters of both;
-returns the curvature radius used.
-*/
-template <class TriangleMesh, class FaceCurvatureMap,
-          class NamedParameters = parameters::Default_named_parameters>
-double estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureMap fcm,
-                                          const NamedParameters& np = parameters::default_values())
+// estimate_face_principal_curvatures() across every edge of `tm`
+template <class TriangleMesh, class FaceCurvatureMap, class NamedParameters>
+double face_curvatures_across_all_edges(const TriangleMesh& tm, FaceCurvatureMap fcm, const NamedParameters& np)
 {
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
@@ -402,6 +397,73 @@ double estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureM
   average_principal_curvatures_per_face(tm, internal::Stored_frame_map<GT, std::decay_t<decltype(vim)>>{&frame, vim},
                                         fcm, np);
   return radius;
+}
+
+// The face curvatures of the mesh cut along its creases, by face index, with the
+// curvature named parameters of `np` (`ball_radius`, `concurrency_tag`): on either side of
+// a crease the tensor is integrated over that side only. Returns the radius used.
+template <class TriangleMesh, class NamedParameters>
+double curvatures_beside_creases(const Crease_cut<TriangleMesh>& cut, const NamedParameters& np, std::vector<Stored_frame>& frames)
+{
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  frames.assign(num_faces(cut.mesh), Stored_frame());
+  const auto fim = get(boost::face_index, cut.mesh);
+  const Stored_frame_map<typename Crease_cut<TriangleMesh>::Kernel, decltype(fim)> map{&frames, fim};
+  if constexpr(parameters::is_default_parameter<NamedParameters, internal_np::ball_radius_t>::value)
+    return face_curvatures_across_all_edges(cut.mesh, map, parameters::concurrency_tag(Concurrency_tag()));
+  else
+    return face_curvatures_across_all_edges(cut.mesh, map, parameters::concurrency_tag(Concurrency_tag())
+                                                             .ball_radius(parameters::get_parameter(np, internal_np::ball_radius)));
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+Convenience: `estimate_vertex_principal_curvatures()` into a temporary vertex map, then
+`average_principal_curvatures_per_face()` into `fcm`. Takes the named parameters of both;
+returns the curvature radius used.
+
+With an `edge_is_feature_map` (the creases, e.g. from `detect_creases()`), the curvatures
+do not cross the creases: the mesh is cut open along them first, so that on either side
+of a crease the tensor of a face is integrated over that side only (a plane beside a
+crease stays flat up to it, a cylinder keeps `1/r`).
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{edge_is_feature_map}
+    \cgalParamDescription{the creases: a property map from edges to `bool`}
+    \cgalParamDefault{no creases}
+  \cgalParamNEnd
+  \cgalParamNBegin{ball_radius, concurrency_tag, vertex_point_map, vertex_index_map, face_index_map, geom_traits}
+    \cgalParamDescription{as for `estimate_vertex_principal_curvatures()`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+*/
+template <class TriangleMesh, class FaceCurvatureMap,
+          class NamedParameters = parameters::Default_named_parameters>
+double estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureMap fcm,
+                                          const NamedParameters& np = parameters::default_values())
+{
+  if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::edge_is_feature_t>::value)
+  {
+    typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+    const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                                  get_const_property_map(CGAL::vertex_point, tm));
+    internal::check_input_mesh(tm, vpm, "estimate_face_principal_curvatures");
+    const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+    const auto creases = parameters::get_parameter(np, internal_np::edge_is_feature);
+    const auto cut = internal::cut_along_creases(tm, vpm, fim, [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
+      return bool(get(creases, edge(h, tm)));
+    });
+    std::vector<internal::Stored_frame> frames;
+    const double radius = internal::curvatures_beside_creases(cut, np, frames);
+    for(auto f : faces(tm)) put(fcm, f, internal::to_principal_curvatures<GT>(frames[get(fim, f)].frame()));
+    return radius;
+  }
+  else
+    return internal::face_curvatures_across_all_edges(tm, fcm, np);
 }
 
 } // namespace Surface_mesh_patch_layout

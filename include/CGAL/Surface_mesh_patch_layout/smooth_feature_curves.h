@@ -436,7 +436,8 @@ smooth_feature_curves_impl(const TriangleMesh& tm, const Feature_graph<TriangleM
     spacing /= double(graph.edges[e].halfedges.size());
     const Curve_smoother<Projection, Field> smoother(projection, field, curve.closed, spacing);
     curve.energy.push_back(smoother.energy(curve.locations, smoother.points(curve.locations)));
-    if(!graph.edges[e].is_border()) smoother.smooth(curve.locations, steps, step_size * spacing, curve.energy);
+    // border edges and creases stay on their mesh edges: they are where the part ends or turns
+    if(!graph.edges[e].is_border() && !graph.edges[e].crease) smoother.smooth(curve.locations, steps, step_size * spacing, curve.energy);
     return true;
   });
   return curves;

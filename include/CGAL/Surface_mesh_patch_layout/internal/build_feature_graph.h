@@ -24,10 +24,13 @@ namespace Surface_mesh_patch_layout {
 namespace internal {
 
 // Builds the graph from a complete face labelling `labels` (indexed by face index), which
-// the graph keeps as its `face_regions`.
-template <class TriangleMesh, class FaceIndexMap>
+// the graph keeps as its `face_regions`. `is_crease(h)` tells whether the mesh edge of
+// halfedge h is a crease: the edges of the graph are then split where the boundary
+// between two regions changes from crease to blend, and know their kind.
+template <class TriangleMesh, class FaceIndexMap, class IsCrease>
 Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceIndexMap fim,
-                                                std::vector<std::size_t> labels, std::size_t n_regions)
+                                                std::vector<std::size_t> labels, std::size_t n_regions,
+                                                const IsCrease& is_crease)
 {
   const std::vector<std::size_t>& region = labels;
   typedef Feature_graph<TriangleMesh> Graph;
@@ -47,6 +50,7 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
   // edges at it; the passes below then test a bit instead of looking up two regions.
   std::vector<bool> boundary(num_halfedges(tm), false);
   std::vector<unsigned char> boundary_edges_at(num_vertices(tm), 0); // saturates at 3: enough to tell
+  std::vector<unsigned char> kinds_at(num_vertices(tm), 0); // bit 0: a blend boundary edge, bit 1: a crease
   std::vector<bool> on_border(num_vertices(tm), false);
   for(auto e : edges(tm))
   {
@@ -61,8 +65,12 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
     }
     if(left(h) == left(o)) continue;
     boundary[get(him, h)] = boundary[get(him, o)] = true;
+    const unsigned char kind = is_crease(h) ? 2 : 1;
     for(std::size_t v : ends)
+    {
       if(boundary_edges_at[v] < 3) ++boundary_edges_at[v];
+      kinds_at[v] |= kind;
+    }
   }
   auto is_boundary = [&](halfedge_descriptor h) { return bool(boundary[get(him, h)]); };
   // the one of the two halfedges of a boundary edge that the graph stores
@@ -80,12 +88,12 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
   graph.regions.resize(n_regions);
   for(auto f : faces(tm)) ++graph.regions[region[get(fim, f)]].number_of_faces;
 
-  // nodes: where three boundary edges meet, or one meets the border
+  // nodes: where three boundary edges meet, one meets the border, or a crease meets a blend
   std::vector<std::size_t> node_of(num_vertices(tm), none);
   for(vertex_descriptor v : vertices(tm))
   {
     const std::size_t i = get(vim, v);
-    if(boundary_edges_at[i] < (on_border[i] ? 1 : 3)) continue;
+    if(boundary_edges_at[i] < (on_border[i] ? 1 : 3) && kinds_at[i] != 3) continue;
     std::vector<std::size_t> around;
     for(halfedge_descriptor h : halfedges_around_target(v, tm))
       if(face(h, tm) != GT::null_face()) around.push_back(left(h));
@@ -100,6 +108,7 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
   }
   std::vector<bool>().swap(on_border);
   std::vector<unsigned char>().swap(boundary_edges_at);
+  std::vector<unsigned char>().swap(kinds_at);
   auto node_at = [&](vertex_descriptor v) { return node_of[get(vim, v)]; };
 
   // edges: chains of canonical boundary halfedges, from node to node, then the loops
@@ -109,6 +118,7 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
     typename Graph::Edge edge;
     edge.left_region = left(start);
     edge.right_region = right(start);
+    edge.crease = edge.right_region != none && is_crease(start);
     const std::size_t id = graph.edges.size();
     halfedge_descriptor h = start;
     for(;;)
@@ -165,6 +175,15 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
   }
   graph.face_regions = std::move(labels);
   return graph;
+}
+
+// The graph of a labelling with no creases.
+template <class TriangleMesh, class FaceIndexMap>
+Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceIndexMap fim,
+                                                std::vector<std::size_t> labels, std::size_t n_regions)
+{
+  return build_feature_graph(tm, fim, std::move(labels), n_regions,
+                             [](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor) { return false; });
 }
 
 } // namespace internal

@@ -63,7 +63,7 @@ typename Context::Layout build_patch_layout(const Context& ctx, double support, 
   layout.curves = offset.curves; // first, so that their indices are those of `offset`
 
   // §4.3: border curves, then node curves
-  for(auto& c : border_curves(ctx)) layout.curves.push_back(std::move(c));
+  for(auto& c : border_curves(ctx, nodes, layout.offset_nodes)) layout.curves.push_back(std::move(c));
   for(auto& c : node_curves(ctx, nodes, offset, layout.offset_nodes)) layout.curves.push_back(std::move(c));
 
   make_cells(ctx.graph(), layout);

@@ -42,6 +42,7 @@ void make_cells(const Feature_graph<TriangleMesh>& graph, Layout& layout)
       of_edge[c.edge].push_back(i);
       if(c.type == Layout_curve_type::OFFSET) offset[c.edge] = 1;
     }
+    if(c.fillet != Layout::none) of_edge[c.fillet].push_back(i); // where the fillet ends on the border
   }
   // face patches
   for(std::size_t r = 0; r < graph.regions.size(); ++r)
@@ -94,6 +95,7 @@ void make_cells(const Feature_graph<TriangleMesh>& graph, Layout& layout)
   }
   for(const auto& g : curves_of_group)
   {
+    if(g.second.empty()) continue; // nodes where fillets end on the border: no node patch
     Cell cell;
     cell.type = Cell_type::NODE_PATCH;
     cell.source = g.first;

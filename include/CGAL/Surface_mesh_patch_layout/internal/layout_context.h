@@ -193,6 +193,30 @@ public:
     }
     return out;
   }
+  // The one edge of node n where a fillet ends on the mesh border (on a mesh cut along
+  // its creases: on a crease); none if n is not such a node (it has more edges than that
+  // one and the border edges beside it, or that edge is a loop).
+  std::size_t fillet_ending_on_border(std::size_t n) const
+  {
+    const auto& node = graph_.nodes[n];
+    if(!node.on_border) return none;
+    std::size_t found = none;
+    for(std::size_t e : node.edges)
+    {
+      const auto& edge = graph_.edges[e];
+      if(edge.is_border()) continue;
+      if(found != none || edge.is_closed() || edge.source_node == edge.target_node) return none;
+      found = e;
+    }
+    return found;
+  }
+  // the border edge of region r that ends at node n (none if there is none)
+  std::size_t border_edge_at(std::size_t n, std::size_t r) const
+  {
+    for(std::size_t e : graph_.nodes[n].edges)
+      if(graph_.edges[e].is_border() && graph_.edges[e].left_region == r && !graph_.edges[e].is_closed()) return e;
+    return none;
+  }
   // the edge of region r at node n other than e; none if there is not exactly one
   std::size_t other_edge(std::size_t n, std::size_t r, std::size_t e) const
   {

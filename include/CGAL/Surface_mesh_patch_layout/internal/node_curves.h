@@ -25,24 +25,66 @@ namespace internal {
 // Points of the chord that stands in for a node curve the plane cut could not make.
 constexpr int node_chord_intervals = 8;
 
-// The border curves: one per border edge of the graph, on its mesh vertices.
+// The border curves: one per border edge of the graph, on its mesh vertices. Where a
+// fillet ends on the border at a node of the edge, the piece from the node to the offset
+// node of the edge's region bounds the fillet, and the rest the face patch.
 template <class Context>
-std::vector<typename Context::Layout::Curve> border_curves(const Context& ctx)
+std::vector<typename Context::Layout::Curve> border_curves(const Context& ctx, const Offset_nodes<typename Context::Layout>& nodes,
+                                                           const std::vector<typename Context::Layout::Offset_node>& offset_nodes)
 {
-  std::vector<typename Context::Layout::Curve> out;
+  typedef typename Context::Layout::Curve Curve;
+  const std::size_t none = Context::none;
+  std::vector<Curve> out;
   const auto& graph = ctx.graph();
   for(std::size_t e = 0; e < graph.edges.size(); ++e)
   {
     const auto& edge = graph.edges[e];
     if(!edge.is_border()) continue;
-    typename Context::Layout::Curve c;
+    Curve c;
     c.type = Layout_curve_type::BORDER;
     c.edge = e;
     c.region = edge.left_region;
     c.closed = edge.is_closed();
-    for(auto v : graph.edge_vertices(e, ctx.mesh())) c.locations.push_back(ctx.location_of_vertex_in_region(v, edge.left_region));
-    if(c.closed && !c.locations.empty()) c.locations.pop_back();
-    out.push_back(c);
+    const auto vs = graph.edge_vertices(e, ctx.mesh());
+    for(auto v : vs) c.locations.push_back(ctx.location_of_vertex_in_region(v, edge.left_region));
+    if(c.closed)
+    {
+      if(!c.locations.empty()) c.locations.pop_back();
+      out.push_back(c);
+      continue;
+    }
+    // at each end: the offset node at a fillet's end there, and the vertex of the
+    // region's offset node (the index into vs), where the fillet's piece ends
+    std::size_t split[2] = {0, vs.size() - 1}, fillet[2] = {none, none}, at_node[2] = {none, none}, corner[2] = {none, none};
+    for(int end = 0; end < 2; ++end)
+    {
+      const std::size_t n = end == 0 ? edge.source_node : edge.target_node;
+      auto it = nodes.at_border_end.find(n);
+      auto o = nodes.of_corner.find(Node_region(n, edge.left_region));
+      if(it == nodes.at_border_end.end() || o == nodes.of_corner.end()) continue;
+      const Vec3 p = ctx.point(offset_nodes[o->second].location);
+      std::size_t best = split[end];
+      for(std::size_t k = 0; k < vs.size(); ++k)
+        if(squared_distance(ctx.point(vs[k]), p) < squared_distance(ctx.point(vs[best]), p)) best = k;
+      split[end] = best;
+      fillet[end] = ctx.fillet_ending_on_border(n);
+      at_node[end] = it->second;
+      corner[end] = o->second;
+    }
+    if(split[0] > split[1]) { split[0] = split[1] = (split[0] + split[1]) / 2; } // the fillets' pieces meet
+    auto piece = [&](std::size_t from, std::size_t to, std::size_t region, std::size_t fillet_edge, std::size_t start, std::size_t end) {
+      if(from >= to) return;
+      Curve p = c;
+      p.region = region;
+      p.fillet = fillet_edge;
+      p.start = start;
+      p.end = end;
+      p.locations.assign(c.locations.begin() + std::ptrdiff_t(from), c.locations.begin() + std::ptrdiff_t(to) + 1);
+      out.push_back(p);
+    };
+    piece(0, split[0], none, fillet[0], at_node[0], corner[0]);
+    piece(split[0], split[1], edge.left_region, none, corner[0], corner[1]);
+    piece(split[1], vs.size() - 1, none, fillet[1], corner[1], at_node[1]);
   }
   return out;
 }
@@ -113,9 +155,10 @@ std::vector<typename Context::Layout::Curve> node_curves(const Context& ctx, con
       if(edge.source_node != edge.target_node) add(edge.source_node, fillet ? e : none, ends[side][0], ends[side][1], r);
     }
     if(!fillet) continue;
-    // from the left offset node to the right one, at both ends
-    add(edge.source_node, e, ends[1][0], ends[0][0], none);
-    add(edge.target_node, e, ends[0][1], ends[1][1], none);
+    // from the left offset node to the right one, at both ends; not where the fillet ends
+    // on the border, whose pieces close it off there
+    if(!nodes.at_border_end.count(edge.source_node)) add(edge.source_node, e, ends[1][0], ends[0][0], none);
+    if(!nodes.at_border_end.count(edge.target_node)) add(edge.target_node, e, ends[0][1], ends[1][1], none);
   }
   // at a split offset node, its two halves joined
   for(const auto& s : offset.split_ends_at)

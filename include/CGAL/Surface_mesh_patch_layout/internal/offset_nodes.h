@@ -57,6 +57,9 @@ struct Offset_nodes
   // (node, region, edge): where the offset curve of the edge ends at a split corner when
   // not at the first valid value of its distance function (see fillet_ends.h)
   std::map<Node_region_edge, Face_location> section_end;
+  // at a node where a fillet ends on the border: the offset node at the node's vertex,
+  // where the border pieces of the fillet's two sides meet
+  std::map<std::size_t, std::size_t> at_border_end;
 
   bool is_split(std::size_t n, std::size_t r) const { return split.count(Node_region(n, r)) > 0; }
 
@@ -82,6 +85,7 @@ struct Offset_nodes
     std::vector<char> used(nodes.size(), 0);
     for(const auto& entry : of_corner) used[entry.second] = 1;
     for(const auto& entry : of_arc_end) used[entry.second] = 1;
+    for(const auto& entry : at_border_end) used[entry.second] = 1;
     std::vector<std::size_t> new_index(used.size(), none);
     std::vector<Offset_node> kept;
     for(std::size_t i = 0; i < used.size(); ++i)
@@ -89,6 +93,7 @@ struct Offset_nodes
     nodes.swap(kept);
     for(auto& entry : of_corner) entry.second = new_index[entry.second];
     for(auto& entry : of_arc_end) entry.second = new_index[entry.second];
+    for(auto& entry : at_border_end) entry.second = new_index[entry.second];
     for(auto& c : arcs) { c.start = new_index[c.start]; c.end = new_index[c.end]; }
   }
 };
@@ -173,17 +178,43 @@ typename Context::vertex_descriptor nearest_flat_vertex(const Context& ctx, type
   return Context::Graph_traits::null_vertex();
 }
 
+// Where a fillet ends on the border at node n, its side in region r ends where the
+// border enters the flat part of r: the first flat vertex along the border edge of r from
+// n (the null vertex if that edge has none).
+template <class Context>
+typename Context::vertex_descriptor first_flat_vertex_along_border(const Context& ctx, std::size_t n, std::size_t r)
+{
+  const std::size_t b = ctx.border_edge_at(n, r);
+  if(b == Context::none) return Context::Graph_traits::null_vertex();
+  auto vs = ctx.graph().edge_vertices(b, ctx.mesh());
+  if(ctx.graph().edges[b].source_node != n) std::reverse(vs.begin(), vs.end());
+  const double flat = flat_threshold(ctx, n, r);
+  for(auto v : vs)
+    if(is_flat_vertex(ctx, v, r, flat)) return v;
+  return Context::Graph_traits::null_vertex();
+}
+
 // The first guess of every offset node: for each node and each region around it, the
-// vertex of the region's flat part nearest to the node (none where there is none).
+// vertex of the region's flat part nearest to the node (none where there is none); where
+// a fillet ends on the border, the first flat vertex along the border, and an offset node
+// at the node itself.
 template <class Context>
 Offset_nodes<typename Context::Layout> first_offset_nodes(const Context& ctx)
 {
   Offset_nodes<typename Context::Layout> out;
   const auto& graph = ctx.graph();
   for(std::size_t n = 0; n < graph.nodes.size(); ++n)
+  {
+    const bool fillet_end = ctx.fillet_ending_on_border(n) != Context::none;
+    bool on_border = fillet_end;
     for(std::size_t r : graph.nodes[n].regions)
     {
-      const auto w = nearest_flat_vertex(ctx, graph.nodes[n].vertex, r, flat_threshold(ctx, n, r));
+      auto w = fillet_end ? first_flat_vertex_along_border(ctx, n, r) : Context::Graph_traits::null_vertex();
+      if(w == Context::Graph_traits::null_vertex())
+      {
+        on_border = false;
+        w = nearest_flat_vertex(ctx, graph.nodes[n].vertex, r, flat_threshold(ctx, n, r));
+      }
       if(w == Context::Graph_traits::null_vertex()) continue;
       typename Context::Layout::Offset_node o;
       o.node = n;
@@ -192,6 +223,15 @@ Offset_nodes<typename Context::Layout> first_offset_nodes(const Context& ctx)
       out.of_corner[Node_region(n, r)] = out.nodes.size();
       out.nodes.push_back(o);
     }
+    if(on_border) // both sides of the fillet reach the border
+    {
+      typename Context::Layout::Offset_node o;
+      o.node = n;
+      o.location = ctx.location_of_vertex_in_region(graph.nodes[n].vertex, graph.nodes[n].regions.front());
+      out.at_border_end[n] = out.nodes.size();
+      out.nodes.push_back(o);
+    }
+  }
   return out;
 }
 

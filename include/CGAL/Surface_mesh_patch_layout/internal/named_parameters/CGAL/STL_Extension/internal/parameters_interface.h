@@ -39,6 +39,7 @@ CGAL_add_named_parameter(ball_radius_t, ball_radius, ball_radius)
 CGAL_add_named_parameter(concurrency_tag_t, concurrency_tag, concurrency_tag)
 #endif
 // feature graph
+CGAL_add_named_parameter(edge_is_feature_t, edge_is_feature, edge_is_feature_map)
 CGAL_add_named_parameter(flatness_threshold_t, flatness_threshold, flatness_threshold)
 CGAL_add_named_parameter(stability_threshold_t, stability_threshold, stability_threshold)
 CGAL_add_named_parameter(minimum_region_area_t, minimum_region_area, minimum_region_area)

@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+# Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Makes parts with sharp edges for the development of creases, with the generator of the
+shared data (cadgen.py: its builders, meshing variants and ground-truth rule, class 0 any
+surface the fillet operation did not make).
+
+Usage: /usr/bin/python3 scripts/make_sharp_parts.py CADGEN_DIR OUTDIR [NAME ...]
+  CADGEN_DIR: the folder of cadgen.py (e.g. ../shared/tools). Needs Debian's gmsh and
+  python3-gmsh."""
+import os
+import sys
+
+sys.path.insert(0, sys.argv[1])
+import cadgen  # noqa: E402
+import gmsh  # noqa: E402
+import numpy as np  # noqa: E402
+
+EPS = cadgen.EPS
+
+
+def l_bracket_inner(r):
+    """An L-bracket whose only filleted edge is the inner (concave) one along its bend."""
+    v1 = gmsh.model.occ.addBox(0, 0, 0, 4, 1, 2)
+    v2 = gmsh.model.occ.addBox(0, 0, 0, 1, 3, 2)
+    out, _ = gmsh.model.occ.fuse([(3, v1)], [(3, v2)])
+    gmsh.model.occ.synchronize()
+    v = out[0][1]
+    inner = cadgen.curves_where(v, lambda P: cadgen.vertical(P) and abs(P[0, 0] - 1) < EPS and abs(P[0, 1] - 1) < EPS)
+    cadgen.fillet(v, inner, r)
+
+
+def chamfered_plate(d):
+    """A plate whose top outline is chamfered; every other edge sharp."""
+    v = gmsh.model.occ.addBox(0, 0, 0, 5, 3, 0.8)
+    gmsh.model.occ.synchronize()
+    top = cadgen.curves_where(v, cadgen.at_z(0.8))
+    ref = [int(gmsh.model.getAdjacencies(1, c)[0][0]) for c in top]
+    cadgen.chamfer(v, top, ref, d)
+
+
+def step_block():
+    """A block with two sharp steps: a stair profile in the x-z plane extruded along y."""
+    occ = gmsh.model.occ
+    profile = [(0, 0), (4, 0), (4, 1.8), (2.6, 1.8), (2.6, 1.2), (1.3, 1.2), (1.3, 0.6), (0, 0.6)]
+    points = [occ.addPoint(x, 0, z) for x, z in profile]
+    lines = [occ.addLine(points[k], points[(k + 1) % len(points)]) for k in range(len(points))]
+    face = occ.addPlaneSurface([occ.addCurveLoop(lines)])
+    occ.extrude([(2, face)], 0, 2, 0)
+    occ.synchronize()
+
+
+PARTS = [
+    ("l_bracket_inner", lambda: l_bracket_inner(0.3), 0.05, 0.3, {}),
+    ("l_bracket_inner_noisy", lambda: l_bracket_inner(0.3), 0.05, 0.3, {"variant": "noisy", "noise": 0.05 * 0.05}),
+    ("chamfered_plate", lambda: chamfered_plate(0.25), 0.05, None, {}),
+    ("chamfered_plate_noisy", lambda: chamfered_plate(0.25), 0.05, None, {"variant": "noisy", "noise": 0.05 * 0.05}),
+    ("step_block", step_block, 0.06, None, {}),
+    ("step_block_coarse", step_block, 0.15, None, {"variant": "coarse"}),
+]
+
+if __name__ == "__main__":
+    outdir = sys.argv[2]
+    only = sys.argv[3:]
+    os.makedirs(outdir, exist_ok=True)
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    for name, builder, h, radius, kw in PARTS:
+        if only and name not in only:
+            continue
+        cadgen.make(outdir, name, builder, h, radius, **dict(kw))
+    gmsh.finalize()

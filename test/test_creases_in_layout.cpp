@@ -1,0 +1,267 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Creases in the pipeline, against known geometry: regions that end at the creases,
+// curvatures that do not cross them, feature-graph edges that know their kind, and
+// layouts whose creases are curves on the mesh edges, with no fillet and no node patch.
+
+#include "brep_scoring.h"
+#include "cad_parts.h"
+#include "pipeline_run.h"
+
+#include <CGAL/Surface_mesh_patch_layout/detect_creases.h>
+#include <CGAL/Surface_mesh_patch_layout/label_faces.h>
+#include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
+#include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include "test_names.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace {
+
+namespace PL = CGAL::Surface_mesh_patch_layout;
+using cad::Mesh;
+typedef cad::K K;
+typedef Mesh::Face_index face_descriptor;
+
+Mesh twelve_triangle_box()
+{
+  Mesh m;
+  CGAL::make_hexahedron(K::Point_3(0, 0, 0), K::Point_3(1, 0, 0), K::Point_3(1, 1, 0), K::Point_3(0, 1, 0),
+                        K::Point_3(0, 1, 1), K::Point_3(0, 0, 1), K::Point_3(1, 0, 1), K::Point_3(1, 1, 1), m);
+  CGAL::Polygon_mesh_processing::triangulate_faces(m);
+  return m;
+}
+
+// The faces labelled by the layout, scored against the part's B-rep.
+scoring::Partition_score labelled_score(const cad::Part& p, const cad::Pipeline_run& r)
+{
+  std::vector<std::size_t> patch(p.mesh.number_of_faces());
+  std::vector<PL::Cell_type> type(p.mesh.number_of_faces());
+  PL::label_faces_with_patch_layout(p.mesh, r.graph, r.layout, boost::make_iterator_property_map(patch.begin(), get(boost::face_index, p.mesh)),
+                                    boost::make_iterator_property_map(type.begin(), get(boost::face_index, p.mesh)));
+  std::vector<int> t(type.size());
+  for(std::size_t i = 0; i < type.size(); ++i) t[i] = int(type[i]);
+  std::vector<std::size_t> source(p.mesh.number_of_faces());
+  for(std::size_t i = 0; i < source.size(); ++i) source[i] = i;
+  return scoring::score_partition(p.mesh, p.mesh, source, p.surface, p.brep_class, patch, &t);
+}
+
+// Every cycle of every cell closes: each curve ends at the offset node where the next begins.
+template <class Layout>
+bool cycles_close(const Layout& layout)
+{
+  for(const auto& cell : layout.cells)
+    for(const auto& cycle : cell.boundary)
+    {
+      if(cycle.size() == 1 && layout.curves[cycle[0].curve].closed) continue;
+      for(std::size_t k = 0; k < cycle.size(); ++k)
+      {
+        const auto& a = layout.curves[cycle[k].curve];
+        const auto& b = layout.curves[cycle[(k + 1) % cycle.size()].curve];
+        const std::size_t a_end = cycle[k].reversed ? a.start : a.end;
+        const std::size_t b_start = cycle[(k + 1) % cycle.size()].reversed ? b.end : b.start;
+        if(a_end == Layout::none || a_end != b_start) return false;
+      }
+    }
+  return true;
+}
+
+TEST(CreasesInLayout, TwelveTriangleBoxIsSixFacesTwelveCreasesEightCorners)
+{
+  const Mesh m = twelve_triangle_box();
+  const cad::Pipeline_run r = cad::layout_of(m);
+  EXPECT_EQ(r.graph.regions.size(), 6u);
+  EXPECT_EQ(r.graph.number_of_creases(), 12u);
+  EXPECT_EQ(r.graph.number_of_feature_edges(), 12u);
+  EXPECT_EQ(r.graph.number_of_corners(), 8u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 6u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 0u);
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
+  // the two triangles of each side of the box are one region, the six sides six regions
+  std::map<std::size_t, std::set<std::size_t>> normals_of_region;
+  for(face_descriptor f : m.faces())
+  {
+    const K::Vector_3 n = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
+    const std::size_t axis = std::abs(n.x()) > 0.5 ? 0 : (std::abs(n.y()) > 0.5 ? 1 : 2);
+    normals_of_region[r.region[std::size_t(f)]].insert(2 * axis + (n[int(axis)] > 0));
+  }
+  EXPECT_EQ(normals_of_region.size(), 6u);
+  for(const auto& n : normals_of_region) EXPECT_EQ(n.second.size(), 1u);
+  // the corners are points: the four crease curves of each face patch meet at offset nodes
+  EXPECT_TRUE(cycles_close(r.layout));
+  std::size_t crease_curves = 0;
+  for(const auto& c : r.layout.curves) crease_curves += c.type == PL::Layout_curve_type::CREASE;
+  EXPECT_EQ(crease_curves, 24u); // each crease bounds the face patch on either side
+}
+
+TEST(CreasesInLayout, SharpBoxHasItsSixFacesAndCreasesOnTheBrepEdges)
+{
+  const cad::Part p = cad::load("small_sharp_box");
+  const cad::Pipeline_run r = cad::layout_of(p.mesh);
+  EXPECT_EQ(r.graph.regions.size(), 6u);
+  EXPECT_EQ(r.graph.number_of_creases(), 12u);
+  EXPECT_EQ(r.graph.number_of_corners(), 8u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 6u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 0u);
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
+  EXPECT_TRUE(cycles_close(r.layout));
+  // every mesh edge of a crease lies on a B-rep edge: its faces are on two B-rep faces
+  for(const auto& e : r.graph.edges)
+  {
+    if(!e.crease) continue;
+    for(auto h : e.halfedges) EXPECT_NE(p.surface[std::size_t(p.mesh.face(h))], p.surface[std::size_t(p.mesh.face(p.mesh.opposite(h)))]);
+  }
+  const scoring::Partition_score s = labelled_score(p, r);
+  EXPECT_EQ(s.type_share, 1.);
+  EXPECT_EQ(s.matched, s.surfaces);
+}
+
+TEST(CreasesInLayout, FilletsEndOnTheCreasesOfTheTopAndBottom)
+{
+  // a box whose four vertical edges are filleted and whose top and bottom edges are sharp:
+  // every fillet ends on a crease at both ends, and no node patch is made
+  const cad::Part p = cad::load("box_vertical_fillets");
+  const cad::Pipeline_run r = cad::layout_of(p.mesh);
+  EXPECT_EQ(r.graph.regions.size(), 6u);
+  EXPECT_EQ(r.graph.number_of_creases(), 8u);
+  EXPECT_EQ(r.graph.number_of_feature_edges() - r.graph.number_of_creases(), 4u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 6u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 4u);
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
+  EXPECT_TRUE(cycles_close(r.layout));
+  const scoring::Partition_score s = labelled_score(p, r);
+  EXPECT_GE(s.type_share, 0.97);
+  EXPECT_EQ(s.matched, s.surfaces);
+  // cut along the layout, the cells are exact face sets with the same answer
+  Mesh cut = p.mesh;
+  auto patch = cut.add_property_map<face_descriptor, std::size_t>("f:patch").first;
+  auto type = cut.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
+  auto source = cut.add_property_map<face_descriptor, std::size_t>("f:source").first;
+  EXPECT_EQ(PL::split_along_patch_layout(cut, r.graph, r.layout, patch, type, source), 0u);
+  std::vector<std::size_t> patches, sources;
+  std::vector<int> types;
+  for(face_descriptor f : cut.faces()) { patches.push_back(patch[f]); types.push_back(int(type[f])); sources.push_back(source[f]); }
+  const scoring::Partition_score cs = scoring::score_partition(p.mesh, cut, sources, p.surface, p.brep_class, patches, &types);
+  EXPECT_GE(cs.type_share, 0.97);
+  EXPECT_EQ(cs.matched, cs.surfaces);
+}
+
+TEST(CreasesInLayout, NoisyChamferedBlockKeepsItsFaces)
+{
+  // planes, chamfers and fillets; vertex noise of 5 % of an edge
+  const cad::Part p = cad::load("chamfered_block_noisy");
+  const cad::Pipeline_run r = cad::layout_of(p.mesh);
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), std::size_t(p.count(cad::PLANE)));
+  const scoring::Partition_score s = labelled_score(p, r);
+  EXPECT_GE(s.type_share, 0.95);
+  EXPECT_EQ(s.matched_planes, s.planes);
+}
+
+TEST(CreasesInLayout, PlaneBesideACreaseIsFlatUpToIt)
+{
+  // the curvatures of the sharp box, with and without its creases: a plane has k = 0
+  Mesh m = cad::load("small_sharp_box").mesh;
+  auto is_crease = m.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
+  ASSERT_GT(PL::detect_creases(m, is_crease), 0u);
+  typedef PL::Principal_curvatures<K> Curvatures;
+  std::vector<Curvatures> across(m.number_of_faces()), beside(m.number_of_faces());
+  PL::estimate_face_principal_curvatures(m, boost::make_iterator_property_map(across.begin(), get(boost::face_index, m)));
+  PL::estimate_face_principal_curvatures(m, boost::make_iterator_property_map(beside.begin(), get(boost::face_index, m)),
+                                         CGAL::parameters::edge_is_feature_map(is_crease));
+  double largest_across = 0, largest_beside = 0;
+  for(std::size_t i = 0; i < across.size(); ++i)
+  {
+    largest_across = (std::max)(largest_across, std::abs(CGAL::to_double(across[i].k_max)));
+    largest_beside = (std::max)(largest_beside, std::abs(CGAL::to_double(beside[i].k_max)));
+  }
+  const double h = scoring::mean_edge_length(m);
+  EXPECT_GT(largest_across * h, 0.1); // the tensor across a crease sees it
+  EXPECT_LT(largest_beside * h, 1e-6); // beside it, every face is flat
+}
+
+TEST(CreasesInLayout, CylinderBesideACreaseKeepsItsCurvature)
+{
+  // a closed cylinder of radius 1: its side meets its flat caps at sharp rims
+  const int around = 64, rings = 20;
+  const double r = 1, height = 2;
+  Mesh m;
+  std::vector<std::vector<Mesh::Vertex_index>> ring(rings + 1);
+  for(int j = 0; j <= rings; ++j)
+    for(int i = 0; i < around; ++i)
+    {
+      const double a = 2 * M_PI * i / around;
+      ring[j].push_back(m.add_vertex(K::Point_3(r * std::cos(a), r * std::sin(a), height * j / rings)));
+    }
+  for(int j = 0; j < rings; ++j)
+    for(int i = 0; i < around; ++i)
+    {
+      const int k = (i + 1) % around;
+      m.add_face(ring[j][i], ring[j][k], ring[j + 1][k]);
+      m.add_face(ring[j][i], ring[j + 1][k], ring[j + 1][i]);
+    }
+  const auto bottom = m.add_vertex(K::Point_3(0, 0, 0)), top = m.add_vertex(K::Point_3(0, 0, height));
+  for(int i = 0; i < around; ++i)
+  {
+    const int k = (i + 1) % around;
+    m.add_face(bottom, ring[0][k], ring[0][i]);
+    m.add_face(top, ring[rings][i], ring[rings][k]);
+  }
+  ASSERT_TRUE(CGAL::is_closed(m));
+  auto is_crease = m.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
+  EXPECT_EQ(PL::detect_creases(m, is_crease), std::size_t(2 * around)); // the two rims
+  typedef PL::Principal_curvatures<K> Curvatures;
+  std::vector<Curvatures> beside(m.number_of_faces());
+  PL::estimate_face_principal_curvatures(m, boost::make_iterator_property_map(beside.begin(), get(boost::face_index, m)),
+                                         CGAL::parameters::edge_is_feature_map(is_crease));
+  // every face of the side, those at the rims too, has k_max = 1/r within 10 %
+  for(face_descriptor f : m.faces())
+  {
+    if(std::size_t(f) >= std::size_t(2 * around * rings)) break; // the caps come last
+    EXPECT_NEAR(std::abs(CGAL::to_double(beside[std::size_t(f)].k_max)), 1 / r, 0.1 / r) << "face " << std::size_t(f);
+  }
+}
+
+TEST(CreasesInLayout, GivenCreasesReplaceTheDetectedOnes)
+{
+  Mesh m = cad::load("small_sharp_box").mesh;
+  // none given: the pipeline of a part without creases (its edges become fillets)
+  auto none = m.add_property_map<Mesh::Edge_index, bool>("e:none", false).first;
+  const cad::Pipeline_run without = cad::layout_of(m, CGAL::parameters::edge_is_feature_map(none));
+  EXPECT_EQ(without.graph.number_of_creases(), 0u);
+  EXPECT_GT(without.cells(PL::Cell_type::FILLET), 0u);
+  // the detected ones, given: the same graph as detecting them
+  auto detected = m.add_property_map<Mesh::Edge_index, bool>("e:detected", false).first;
+  PL::detect_creases(m, detected);
+  const cad::Pipeline_run given = cad::feature_graph_of(m, CGAL::parameters::edge_is_feature_map(detected));
+  const cad::Pipeline_run found = cad::feature_graph_of(m);
+  EXPECT_EQ(given.region, found.region);
+  EXPECT_EQ(given.graph.number_of_creases(), 12u);
+  // and an angle of 180 degrees finds none
+  EXPECT_EQ(cad::feature_graph_of(m, CGAL::parameters::sharpness_angle(180)).graph.number_of_creases(), 0u);
+}
+
+class NoCreaseInTheGraph : public ::testing::TestWithParam<const char*> {};
+
+// Parts whose every edge is filleted, clean and noisy: the graph has no crease.
+TEST_P(NoCreaseInTheGraph, WhereEveryEdgeIsFilleted)
+{
+  EXPECT_EQ(cad::feature_graph_of(cad::load(GetParam()).mesh).graph.number_of_creases(), 0u);
+}
+INSTANTIATE_TEST_SUITE_P(Parts, NoCreaseInTheGraph,
+                         ::testing::Values("demo_box", "small_bracket", "mixed_radii_box", "small_box_noisy", "small_slot_noisy",
+                                           "fine_noisy_box"),
+                         test_names::By_parameter());
+
+} // namespace
