@@ -19,9 +19,11 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -56,7 +58,9 @@ inline double angle_between(const Vec3& a, const Vec3& b)
   return std::acos((std::max)(-1., (std::min)(1., dot(a, b))));
 }
 
-// The crease flags of the edges, by edge index (see detect_creases()).
+// The crease flags of the edges, by edge index (see detect_creases()). Besides the flags,
+// it keeps the face normals in float for one pass, then only the candidate edges (a few
+// per cent of the edges on a CAD part), so that the memory stays small beside the mesh.
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap, class EdgeIndexMap>
 std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
                                EdgeIndexMap eim, double sharpness_angle)
@@ -64,51 +68,75 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
   typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::face_descriptor face_descriptor;
   typedef typename Graph_traits::edge_descriptor edge_descriptor;
   typedef Straightest_geodesic<TriangleMesh, VertexPointMap, double> Walker;
   auto point = [&](vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
-  std::vector<Vec3> normal(num_faces(tm)); // unit, by face index; zero for a face of zero area
-  for(auto f : faces(tm))
-  {
+  auto normal = [&](face_descriptor f) { // unit; zero for a face of zero area
     const halfedge_descriptor h = halfedge(f, tm);
     const Vec3 p = point(source(h, tm));
-    normal[get(fim, f)] = normalized(cross(point(target(h, tm)) - p, point(target(next(h, tm), tm)) - p));
-  }
+    return normalized(cross(point(target(h, tm)) - p, point(target(next(h, tm), tm)) - p));
+  };
   double mean_edge = 0;
   for(auto e : edges(tm)) mean_edge += distance(point(source(halfedge(e, tm), tm)), point(target(halfedge(e, tm), tm)));
   mean_edge /= double((std::max<std::size_t>)(1, num_edges(tm)));
 
-  // the turn of every edge between its two faces
-  std::vector<double> turn(num_edges(tm), 0.);
-  std::vector<edge_descriptor> edge_of(num_edges(tm));
-  std::vector<double> turns;
-  turns.reserve(num_edges(tm));
+  // The turn of every edge between its two faces, as a histogram (for the median) of the
+  // chord 2 sin(turn / 2) = |n_f - n_g| of the two unit normals, which grows with the turn
+  // and needs no arc cosine, and, for the edges that turn by about the angle or more, in full.
+  const double angle = sharpness_angle * M_PI / 180;
+  const std::size_t bins = 2000; // over chords from 0 to 2
+  std::vector<std::size_t> histogram(bins + 1, 0);
+  struct Candidate { edge_descriptor e; double turn; };
+  std::vector<Candidate> candidates;
+  auto turn_of = [&](edge_descriptor e) {
+    const halfedge_descriptor h = halfedge(e, tm);
+    const auto f = face(h, tm), g = face(opposite(h, tm), tm);
+    if(f == Graph_traits::null_face() || g == Graph_traits::null_face()) return -1.;
+    const Vec3 nf = normal(f), ng = normal(g);
+    if(squared_norm(nf) == 0 || squared_norm(ng) == 0) return -1.;
+    return angle_between(nf, ng);
+  };
+  // the face normals in float for this pass over the edges only (the pass reads each
+  // face three times: computing its normal each time costs a fifth of the pipeline's
+  // time per face on a large mesh stored in a mesher's order)
+  std::vector<std::array<float, 3>> face_normal(num_faces(tm));
+  for(face_descriptor f : faces(tm))
+  {
+    const Vec3 n = normal(f);
+    face_normal[get(fim, f)] = {float(n.x), float(n.y), float(n.z)};
+  }
+  const double near_angle = 2 * std::sin(0.45 * angle); // the chord of 0.9 times the angle
+  std::size_t counted = 0;
   for(auto e : edges(tm))
   {
-    const std::size_t i = get(eim, e);
-    edge_of[i] = e;
     const halfedge_descriptor h = halfedge(e, tm);
     const auto f = face(h, tm), g = face(opposite(h, tm), tm);
     if(f == Graph_traits::null_face() || g == Graph_traits::null_face()) continue;
-    const Vec3 &nf = normal[get(fim, f)], &ng = normal[get(fim, g)];
-    if(squared_norm(nf) == 0 || squared_norm(ng) == 0) continue;
-    turn[i] = angle_between(nf, ng);
-    turns.push_back(turn[i]);
+    const auto &a = face_normal[get(fim, f)], &b = face_normal[get(fim, g)];
+    if((a[0] == 0 && a[1] == 0 && a[2] == 0) || (b[0] == 0 && b[1] == 0 && b[2] == 0)) continue;
+    const double chord = std::sqrt(double(a[0] - b[0]) * (a[0] - b[0]) + double(a[1] - b[1]) * (a[1] - b[1]) + double(a[2] - b[2]) * (a[2] - b[2]));
+    ++histogram[(std::min)(bins, std::size_t(chord * 0.5 * bins))];
+    ++counted;
+    if(chord < near_angle) continue;
+    const double t = turn_of(e); // in double, as the tests below read it
+    if(t >= angle) candidates.push_back(Candidate{e, t});
   }
+  std::vector<std::array<float, 3>>().swap(face_normal);
   // The candidates: edges whose two faces turn by the angle or more, and by more than
   // noise makes them turn. On a CAD part most edges lie inside its faces, so that the
   // median turn is that of noise (zero on a clean mesh); where it reaches the angle, the
   // mesh is coarse (a box of twelve triangles, a cylinder of a few strips), not noisy.
   double noise_turn = 0;
-  if(!turns.empty())
+  for(std::size_t b = 0, below = 0; b <= bins && counted > 0; ++b)
   {
-    std::nth_element(turns.begin(), turns.begin() + std::ptrdiff_t(turns.size() / 2), turns.end());
-    noise_turn = turns[turns.size() / 2];
-    if(noise_turn >= sharpness_angle * M_PI / 180) noise_turn = 0;
+    below += histogram[b];
+    if(2 * below > counted) { noise_turn = 2 * std::asin((std::min)(1., (double(b) + 0.5) / bins)); break; }
   }
-  const double candidate_angle = (std::max)(sharpness_angle * M_PI / 180, crease_above_noise * noise_turn);
-  std::vector<char> candidate(num_edges(tm), 0);
-  for(std::size_t i = 0; i < turn.size(); ++i) candidate[i] = turn[i] >= candidate_angle;
+  if(noise_turn >= angle) noise_turn = 0;
+  const double candidate_angle = (std::max)(angle, crease_above_noise * noise_turn);
+  candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [&](const Candidate& c) { return c.turn < candidate_angle; }),
+                   candidates.end());
 
   // The normal of the surface one to `crease_reach` mean edge lengths from the middle of
   // the edge of h on the side of face(h), along the straightest geodesic perpendicular to
@@ -124,19 +152,19 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
     start.first = f;
     for(int k = 0; k < 3; ++k) start.second[k] = (c[k] == source(h, tm) || c[k] == target(h, tm)) ? 0.5 : 0.;
     const Vec3 a = point(source(h, tm)), b = point(target(h, tm));
-    Vec3 dir = normalized(cross(normal[get(fim, f)], b - a));
+    Vec3 dir = normalized(cross(normal(f), b - a));
     if(dot(dir, point(target(next(h, tm), tm)) - (a + b) * 0.5) < 0) dir = -dir;
     // the faces the geodesic crosses in the second half of its way, weighted by the
     // length it runs in each: one face's normal would be as noisy as the mesh
     const double reach = crease_reach * mean_edge;
-    const auto path = walker.walk(start, dir, reach, [](typename Graph_traits::face_descriptor) { return true; });
+    const auto path = walker.walk(start, dir, reach, [](face_descriptor) { return true; });
     Vec3 sum;
     for(std::size_t k = 0; k + 1 < path.points.size(); ++k)
     {
       const double from = (std::max)(path.points[k].length, 0.5 * reach), to = path.points[k + 1].length;
-      if(to > from) sum += normal[get(fim, path.points[k + 1].location.first)] * (to - from);
+      if(to > from) sum += normal(path.points[k + 1].location.first) * (to - from);
     }
-    if(squared_norm(sum) == 0) sum = normal[get(fim, path.points.back().location.first)];
+    if(squared_norm(sum) == 0) sum = normal(path.points.back().location.first);
     return normalized(sum);
   };
   // An edge that turns by `certain_crease_angle` is a crease whatever its sides, unless
@@ -144,19 +172,25 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
   // must then turn between its sides too.
   const double certain_angle = certain_crease_angle * M_PI / 180;
   const bool certain_beyond_noise = certain_angle >= crease_certain_above_noise * noise_turn;
-  std::vector<char> crease(num_edges(tm), 0);
-  for(std::size_t i = 0; i < crease.size(); ++i)
+  std::vector<char> crease(candidates.size(), 0); // by candidate
+  for(std::size_t i = 0; i < candidates.size(); ++i)
   {
-    if(!candidate[i]) continue;
-    const halfedge_descriptor h = halfedge(edge_of[i], tm), o = opposite(h, tm);
+    const halfedge_descriptor h = halfedge(candidates[i].e, tm), o = opposite(h, tm);
     const Vec3 left = far_normal(h), right = far_normal(o);
-    const double far = angle_between(left, right);
+    const double far = angle_between(left, right), turn = candidates[i].turn;
     // each face turns against its own side much less than across the edge
-    const double side = (std::max)(angle_between(normal[get(fim, face(h, tm))], left), angle_between(normal[get(fim, face(o, tm))], right));
-    const bool certain = turn[i] >= certain_angle && (certain_beyond_noise || far >= candidate_angle);
-    crease[i] = certain || (far >= candidate_angle && turn[i] >= crease_concentration * far && turn[i] >= crease_side_ratio * side);
+    const double side = (std::max)(angle_between(normal(face(h, tm)), left), angle_between(normal(face(o, tm)), right));
+    const bool certain = turn >= certain_angle && (certain_beyond_noise || far >= candidate_angle);
+    crease[i] = certain || (far >= candidate_angle && turn >= crease_concentration * far && turn >= crease_side_ratio * side);
   }
 
+  // the candidates at each vertex (by vertex index; only the candidates' vertices)
+  std::unordered_map<std::size_t, std::vector<std::size_t>> candidates_at;
+  for(std::size_t i = 0; i < candidates.size(); ++i)
+  {
+    candidates_at[get(vim, source(halfedge(candidates[i].e, tm), tm))].push_back(i);
+    candidates_at[get(vim, target(halfedge(candidates[i].e, tm), tm))].push_back(i);
+  }
   // A C0 edge of a part runs for many mesh edges; noise in a fillet turns a few edges
   // here and there. The creases that meet at vertices form chains: a chain shorter than
   // `crease_least_chain` mean edge lengths is not a crease. Applied to the creases the
@@ -164,25 +198,26 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
   // along the candidates noise makes around it), and again after.
   auto drop_short_chains = [&]() {
     CGAL::Union_find<std::size_t> chains;
-    std::vector<typename CGAL::Union_find<std::size_t>::handle> chain_of(crease.size());
-    std::vector<typename CGAL::Union_find<std::size_t>::handle> at_vertex(num_vertices(tm));
-    std::vector<char> has_vertex(num_vertices(tm), 0);
-    for(std::size_t i = 0; i < crease.size(); ++i)
+    std::vector<typename CGAL::Union_find<std::size_t>::handle> chain_of(candidates.size());
+    for(std::size_t i = 0; i < candidates.size(); ++i)
+      if(crease[i]) chain_of[i] = chains.make_set(i);
+    for(const auto& at : candidates_at)
     {
-      if(!crease[i]) continue;
-      chain_of[i] = chains.make_set(i);
-      for(vertex_descriptor v : {source(edge_of[i], tm), target(edge_of[i], tm)})
+      std::size_t first = candidates.size();
+      for(std::size_t i : at.second)
       {
-        const std::size_t vi = get(vim, v);
-        if(has_vertex[vi]) chains.unify_sets(chain_of[i], at_vertex[vi]);
-        else { has_vertex[vi] = 1; at_vertex[vi] = chain_of[i]; }
+        if(!crease[i]) continue;
+        if(first == candidates.size()) first = i;
+        else chains.unify_sets(chain_of[first], chain_of[i]);
       }
     }
-    std::map<std::size_t, double> chain_length; // by the chain's representative edge
-    auto length_of = [&](std::size_t i) { const halfedge_descriptor h = halfedge(edge_of[i], tm); return distance(point(source(h, tm)), point(target(h, tm))); };
-    for(std::size_t i = 0; i < crease.size(); ++i) if(crease[i]) chain_length[*chains.find(chain_of[i])] += length_of(i);
-    for(std::size_t i = 0; i < crease.size(); ++i)
-      if(crease[i] && chain_length[*chains.find(chain_of[i])] < crease_least_chain * mean_edge) crease[i] = 0;
+    std::map<std::size_t, double> chain_length; // by the chain's representative candidate
+    auto length_of = [&](std::size_t i) { const halfedge_descriptor h = halfedge(candidates[i].e, tm); return distance(point(source(h, tm)), point(target(h, tm))); };
+    for(std::size_t i = 0; i < candidates.size(); ++i) if(crease[i]) chain_length[*chains.find(chain_of[i])] += length_of(i);
+    std::vector<char> keep(candidates.size(), 0);
+    for(std::size_t i = 0; i < candidates.size(); ++i)
+      keep[i] = crease[i] && chain_length[*chains.find(chain_of[i])] >= crease_least_chain * mean_edge;
+    crease.swap(keep);
   };
   drop_short_chains();
 
@@ -190,34 +225,34 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
   // edge can end beyond another crease. A candidate that runs on from the end of a crease
   // (within `crease_continuation` of its direction) and turns at least half as much is a
   // crease too, until none is added.
-  std::vector<std::vector<std::size_t>> creases_at(num_vertices(tm));
-  auto add_at_ends = [&](std::size_t i) {
-    creases_at[get(vim, source(edge_of[i], tm))].push_back(i);
-    creases_at[get(vim, target(edge_of[i], tm))].push_back(i);
-  };
-  for(std::size_t i = 0; i < crease.size(); ++i) if(crease[i]) add_at_ends(i);
   auto direction_from = [&](std::size_t i, vertex_descriptor v) {
-    const halfedge_descriptor h = halfedge(edge_of[i], tm);
+    const halfedge_descriptor h = halfedge(candidates[i].e, tm);
     return normalized(point(source(h, tm) == v ? target(h, tm) : source(h, tm)) - point(v));
   };
   const double continuation = std::cos(crease_continuation * M_PI / 180);
   for(bool added = true; added;)
   {
     std::vector<std::size_t> runs_on;
-    for(std::size_t i = 0; i < crease.size(); ++i)
+    for(std::size_t i = 0; i < candidates.size(); ++i)
     {
-      if(!candidate[i] || crease[i]) continue;
+      if(crease[i]) continue;
       bool found = false;
-      for(vertex_descriptor v : {source(edge_of[i], tm), target(edge_of[i], tm)})
-        for(std::size_t j : creases_at[get(vim, v)])
-          found = found || (dot(direction_from(i, v), direction_from(j, v)) < -continuation && 2 * turn[i] >= turn[j]);
+      const halfedge_descriptor h = halfedge(candidates[i].e, tm);
+      for(vertex_descriptor v : {source(h, tm), target(h, tm)})
+        for(std::size_t j : candidates_at[get(vim, v)])
+          found = found || (crease[j] && dot(direction_from(i, v), direction_from(j, v)) < -continuation &&
+                            2 * candidates[i].turn >= candidates[j].turn);
       if(found) runs_on.push_back(i);
     }
-    for(std::size_t i : runs_on) { crease[i] = 1; add_at_ends(i); }
+    for(std::size_t i : runs_on) crease[i] = 1;
     added = !runs_on.empty();
   }
   drop_short_chains();
-  return crease;
+
+  std::vector<char> flags(num_edges(tm), 0);
+  for(std::size_t i = 0; i < candidates.size(); ++i)
+    if(crease[i]) flags[get(eim, candidates[i].e)] = 1;
+  return flags;
 }
 
 // The creases a stage of the pipeline works with, by edge index (the `edge_index_map` of
