@@ -124,7 +124,8 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   const std::vector<char> crease = internal::crease_flags_of(tm, vpm, np, "compute_feature_graph");
   const bool has_creases = std::find(crease.begin(), crease.end(), char(1)) != crease.end();
   internal::Flat_parts flat = has_creases ? internal::flat_parts_beside_creases(tm, vpm, fim, crease, np)
-                                          : internal::flat_parts(tm, vpm, fim, np, "compute_feature_graph");
+                                          : internal::flat_parts(tm, vpm, fim, np, internal::face_curvatures_of<internal::Face_k>(tm, np),
+                                                                 internal::Face_adjacency(tm, fim));
   const double tau = flat.tau;
   // growing keeps the labels of the initial faces: one bit tells them apart afterwards
   std::vector<bool> initial(flat.label.size());
