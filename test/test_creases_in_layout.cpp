@@ -169,6 +169,20 @@ TEST(CreasesInLayout, NoisyChamferedBlockKeepsItsFaces)
   EXPECT_EQ(s.matched_planes, s.planes);
 }
 
+TEST(CreasesInLayout, NoisyPartWithoutFilletsKeepsItsPlanes)
+{
+  // a plate with a chamfered top outline and no fillet, vertex noise of 5 % of an edge:
+  // the noise is all the curvature there is, and no plane may split or get a fillet
+  const cad::Part p = cad::load("chamfered_plate_noisy");
+  const cad::Pipeline_run r = cad::layout_of(p.mesh);
+  EXPECT_EQ(r.graph.regions.size(), std::size_t(p.count(cad::PLANE)));
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 0u);
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
+  const scoring::Partition_score s = labelled_score(p, r);
+  EXPECT_GE(s.type_share, 0.99);
+  EXPECT_EQ(s.matched, s.surfaces);
+}
+
 TEST(CreasesInLayout, PlaneBesideACreaseIsFlatUpToIt)
 {
   // the curvatures of the sharp box, with and without its creases: a plane has k = 0

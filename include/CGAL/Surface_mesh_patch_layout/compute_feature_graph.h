@@ -15,9 +15,11 @@
 #include <CGAL/Surface_mesh_patch_layout/region_growing.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Union_find.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -48,6 +50,70 @@ Flat_parts flat_parts_beside_creases(const TriangleMesh& tm, VertexPointMap vpm,
   return flat_parts(tm, vpm, fim, np, std::move(curvature), Face_adjacency(cut.mesh, get(boost::face_index, cut.mesh)));
 }
 
+// Degrees and mean edge lengths: two regions whose flat parts are one plane to within
+// these (their normals, and each centroid's distance to the other's plane) are one face.
+constexpr double coplanar_angle = 2;
+constexpr double coplanar_offset = 1;
+
+// Merges the regions that meet across the face neighbours `adjacency` (on a mesh with
+// creases: across no crease) and whose initial faces (`initial`, by face index) lie on
+// one plane: where noise is most of the curvature there is (a part with few fillets or
+// none), the flatness threshold splits planes, and the growing then puts a blend where
+// none is. Returns the number of regions; `label` is renumbered from 0.
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
+std::size_t merge_coplanar_regions(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const Face_adjacency& adjacency,
+                                   const std::vector<bool>& initial, std::size_t count, std::vector<std::size_t>& label)
+{
+  // the plane of each region's initial faces: area-weighted normal and centroid
+  std::vector<Vec3> normal(count), centroid(count);
+  std::vector<double> area(count, 0.);
+  double mean_edge = 0;
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    const Vec3 a = Vec3::from(get(vpm, source(h, tm))), b = Vec3::from(get(vpm, target(h, tm))),
+               c = Vec3::from(get(vpm, target(next(h, tm), tm)));
+    mean_edge += distance(a, b);
+    const std::size_t i = get(fim, f);
+    if(!initial[i]) continue;
+    const Vec3 n = cross(b - a, c - a); // twice the area
+    const std::size_t r = label[i];
+    normal[r] += n;
+    centroid[r] += (a + b + c) * (norm(n) / 3);
+    area[r] += norm(n);
+  }
+  mean_edge /= double((std::max<std::size_t>)(1, num_faces(tm)));
+  for(std::size_t r = 0; r < count; ++r)
+    if(area[r] > 0) { normal[r] = normalized(normal[r]); centroid[r] = centroid[r] * (1 / area[r]); }
+  const double cos_angle = std::cos(coplanar_angle * M_PI / 180), offset = coplanar_offset * mean_edge;
+  auto coplanar = [&](std::size_t a, std::size_t b) {
+    return area[a] > 0 && area[b] > 0 && dot(normal[a], normal[b]) > cos_angle &&
+           std::abs(dot(centroid[b] - centroid[a], normal[a])) < offset && std::abs(dot(centroid[a] - centroid[b], normal[b])) < offset;
+  };
+  CGAL::Union_find<std::size_t> sets;
+  std::vector<typename CGAL::Union_find<std::size_t>::handle> handle;
+  handle.reserve(count);
+  for(std::size_t r = 0; r < count; ++r) handle.push_back(sets.make_set(r));
+  bool merged = false;
+  for(std::size_t i = 0; i < adjacency.size(); ++i)
+    for(const Face_adjacency::Index j : adjacency[i])
+    {
+      if(j == Face_adjacency::none || label[i] == label[j] || sets.same_set(handle[label[i]], handle[label[j]])) continue;
+      if(coplanar(label[i], label[j])) { sets.unify_sets(handle[label[i]], handle[label[j]]); merged = true; }
+    }
+  if(!merged) return count;
+  std::vector<std::size_t> new_id(count, no_region);
+  std::size_t n = 0;
+  for(std::size_t r = 0; r < count; ++r)
+  {
+    std::size_t& id = new_id[*sets.find(handle[r])];
+    if(id == no_region) id = n++;
+    new_id[r] = id;
+  }
+  for(std::size_t& l : label) l = new_id[l];
+  return n;
+}
+
 } // namespace internal
 
 /*!
@@ -70,7 +136,10 @@ from crease to blend, the vertex is a node. A blend narrower than the mesh resol
 triangle across) is a crease of the mesh, or two (see `detect_creases()`): its faces
 then join the regions on either side, or become a narrow region of their own. A crease
 that does not end up between two regions (one that ends inside a face) is not an edge of
-the graph.
+the graph. On a mesh with creases, two regions that meet across no crease and whose flat
+parts lie on one plane (normals within 2 degrees, each centroid within a mean edge length
+of the other's plane) are one region: on a part with few fillets or none, noise is most
+of the curvature there is, and the flatness threshold can split a plane.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`
@@ -134,10 +203,13 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   const std::size_t n_initial = flat.count;
   const internal::Grown_regions grown = internal::grow_from_initial_regions(
     tm, vpm, fim, flat.adjacency, flat.curvature, std::move(flat.area), n_initial, np, label);
+  // a part with creases may have few fillets or none: see merge_coplanar_regions()
+  const std::size_t regions = has_creases ? internal::merge_coplanar_regions(tm, vpm, fim, flat.adjacency, initial, grown.count, label)
+                                          : grown.count;
   internal::Face_adjacency().swap(flat.adjacency);
 
   Feature_graph<TriangleMesh> graph = internal::build_feature_graph(
-    tm, fim, std::move(label), grown.count,
+    tm, fim, std::move(label), regions,
     [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) { return crease[get(eim, edge(h, tm))] != 0; });
   graph.flatness_threshold = tau;
   graph.stability_threshold = grown.stability_threshold;
