@@ -119,6 +119,20 @@ struct Patch_layout
 
 namespace internal {
 
+// The mesh vertex a location at a vertex stands for: the corner of its face with the
+// largest barycentric coordinate.
+template <class TriangleMesh, class FT>
+typename boost::graph_traits<TriangleMesh>::vertex_descriptor
+vertex_of_location(const CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT>& l, const TriangleMesh& tm)
+{
+  const auto h = halfedge(l.first, tm);
+  const typename boost::graph_traits<TriangleMesh>::vertex_descriptor corners[3] = {source(h, tm), target(h, tm), target(next(h, tm), tm)};
+  int best = 0;
+  for(int k = 1; k < 3; ++k)
+    if(CGAL::to_double(l.second[k]) > CGAL::to_double(l.second[best])) best = k;
+  return corners[best];
+}
+
 // Chains `uses` (curves with start and end offset nodes) into closed cycles, each
 // curve once, reversing curves where needed. Returns false if they do not close.
 template <class Layout>

@@ -394,16 +394,10 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
   {
     const auto& c = layout.curves[ci];
     if(c.type != Layout_curve_type::CREASE || sides[ci].first == none) continue;
-    auto vertex_at = [&](const Face_location& l) {
-      const auto cs = corners(l.first);
-      int best = 0;
-      for(int k = 1; k < 3; ++k) if(CGAL::to_double(l.second[k]) > CGAL::to_double(l.second[best])) best = k;
-      return cs[best];
-    };
     const std::size_t n = c.locations.size(), segments = c.closed ? n : n - 1;
     for(std::size_t k = 0; k < segments; ++k)
     {
-      const auto h = halfedge(vertex_at(c.locations[k]), vertex_at(c.locations[(k + 1) % n]), tm);
+      const auto h = halfedge(vertex_of_location(c.locations[k], tm), vertex_of_location(c.locations[(k + 1) % n], tm), tm);
       if(!h.second || is_border(h.first, tm)) continue;
       const face_descriptor f = face(h.first, tm);
       if(crossed(f) || label[get(fim, f)] != unlabelled) continue;

@@ -47,7 +47,6 @@ struct Graph_beside_creases
   std::vector<std::pair<std::size_t, bool>> input_edge_of;
   // by input halfedge index: the input edge its halfedge (or the opposite) belongs to
   std::unordered_map<std::size_t, std::size_t> input_edge_of_halfedge;
-  std::vector<char> crease; // by input halfedge index: on a crease
 };
 
 // The crease edges of `graph`, by halfedge index. (Creases inside one region, which
@@ -75,14 +74,13 @@ Graph_beside_creases<TriangleMesh> graph_beside_creases(const TriangleMesh& tm, 
   if(graph.face_regions.size() != num_faces(tm))
     throw Invalid_input("compute_patch_layout: a graph with creases must have its face_regions");
   Out out;
-  out.crease = creases_of_graph(tm, him, graph);
+  const std::vector<char> crease = creases_of_graph(tm, him, graph);
   for(std::size_t e = 0; e < graph.edges.size(); ++e)
     for(input_halfedge h : graph.edges[e].halfedges)
     {
       out.input_edge_of_halfedge[get(him, h)] = e;
       out.input_edge_of_halfedge[get(him, opposite(h, tm))] = e;
     }
-  const std::vector<char>& crease = out.crease;
   out.cut = cut_along_creases(tm, vpm, fim, [&](input_halfedge h) { return crease[get(him, h)] != 0; });
   const auto& cut_mesh = out.cut.mesh;
   out.graph = build_feature_graph(cut_mesh, get(boost::face_index, cut_mesh), graph.face_regions, graph.regions.size());
@@ -180,15 +178,8 @@ Patch_layout<TriangleMesh, FT> layout_on_input(const TriangleMesh& tm, HalfedgeI
   // the offset node at an input node where pieces of crease or border meet and the cut
   // layout has none (a corner where only creases meet): made when first needed
   std::unordered_map<std::size_t, std::size_t> offset_node_of_corner;
-  auto cut_vertex_at = [&](const typename Cut_layout::Face_location& l) {
-    const auto h = mesh.halfedge(l.first);
-    const typename Cut_mesh::Vertex_index corners[3] = {mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
-    int best = 0;
-    for(int k = 1; k < 3; ++k) if(l.second[k] > l.second[best]) best = k;
-    return corners[best];
-  };
   auto offset_node_at = [&](const typename Cut_layout::Face_location& l) {
-    const std::size_t n = beside.input_node_at[std::size_t(cut_vertex_at(l))];
+    const std::size_t n = beside.input_node_at[std::size_t(vertex_of_location(l, mesh))];
     if(n == none) return none;
     auto it = offset_node_of_corner.find(n);
     if(it != offset_node_of_corner.end()) return it->second;
@@ -229,7 +220,7 @@ Patch_layout<TriangleMesh, FT> layout_on_input(const TriangleMesh& tm, HalfedgeI
     std::vector<std::size_t> owner(n_segments, none); // the input edge of each segment
     for(std::size_t k = 0; k < n_segments; ++k)
     {
-      const auto h = halfedge(cut_vertex_at(c.locations[k]), cut_vertex_at(c.locations[(k + 1) % n_points]), mesh);
+      const auto h = halfedge(vertex_of_location(c.locations[k], mesh), vertex_of_location(c.locations[(k + 1) % n_points], mesh), mesh);
       if(h.second) owner[k] = input_edge_of(h.first);
     }
     std::size_t first = 0; // a closed curve starts where its input edge changes, if it does
