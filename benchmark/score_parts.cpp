@@ -11,7 +11,7 @@
 // class, and one line per surface not matched (best IoU at most 0.8): its id, class, best
 // IoU and centroid, to find it in a picture.
 //
-// Methods: our patch layout (defaults, mesh cut along the layout), and the CGAL peers
+// Methods: our patch layout (defaults, mesh cut along the layout; a coarse tessellation refined first, as the tool does), and the CGAL peers
 // scored the same way as patch partitions (benchmark/peers.h): VSA with as many proxies as
 // the part has B-rep surfaces, plane region growing, the segmentation by sharp edges at 1
 // degree, and Efficient RANSAC on the faces. After each part, the method that matched the
@@ -29,6 +29,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/refine_tessellation.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -150,8 +151,14 @@ void print_unmatched(const Part& p, const scoring::Partition_score& s)
 
 void score_ours(const std::string& name, const Part& p, bool details, double tau)
 {
-  Mesh m = p.mesh;
   const auto start = std::chrono::steady_clock::now();
+  // a coarse tessellation is refined first, as the tool does; input_of: per refined face, the face of the part
+  Mesh m;
+  std::vector<std::size_t> input_of;
+  if(PL::is_coarse_tessellation(p.mesh))
+    for(face_descriptor f : PL::refine_tessellation(p.mesh, m)) input_of.push_back(std::size_t(f));
+  else
+    m = p.mesh;
   std::vector<std::size_t> region(m.number_of_faces());
   const auto region_map = boost::make_iterator_property_map(region.begin(), get(boost::face_index, m));
   const auto graph = tau > 0 ? PL::compute_feature_graph(m, region_map, CGAL::parameters::flatness_threshold(tau))
@@ -166,7 +173,12 @@ void score_ours(const std::string& name, const Part& p, bool details, double tau
   for(const auto& c : layout.cells) ++cells[int(c.type)];
   std::vector<std::size_t> patch_of, source_of;
   std::vector<int> type_of;
-  for(face_descriptor f : m.faces()) { patch_of.push_back(patch[f]); source_of.push_back(source[f]); type_of.push_back(int(type[f])); }
+  for(face_descriptor f : m.faces())
+  {
+    patch_of.push_back(patch[f]);
+    source_of.push_back(input_of.empty() ? source[f] : input_of[source[f]]);
+    type_of.push_back(int(type[f]));
+  }
   const auto s = scoring::score_partition(p.mesh, m, source_of, p.surface, p.cls, patch_of, &type_of);
   print_row(name, "patch layout", p, std::to_string(cells[0]) + "/" + std::to_string(cells[1]) + "/" + std::to_string(cells[2]), s, seconds);
   if(details) print_unmatched(p, s);

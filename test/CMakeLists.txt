@@ -12,7 +12,8 @@ add_executable(smpl_tests
   test_unusual_input.cpp
   test_polyhedron.cpp
   test_detect_creases.cpp
-  test_creases_in_layout.cpp)
+  test_creases_in_layout.cpp
+  test_refine_tessellation.cpp)
 target_include_directories(smpl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(smpl_tests PRIVATE CGAL::Surface_mesh_patch_layout GTest::gtest GTest::gtest_main)
 target_compile_definitions(smpl_tests PRIVATE SMPL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

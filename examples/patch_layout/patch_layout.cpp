@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
+#include <CGAL/Surface_mesh_patch_layout/refine_tessellation.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -25,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -79,6 +81,26 @@ void check_outputs(const Tool_options& o)
   for(const std::string* out : {&o.output_ply, &o.report_json, &o.curvature_ply, &o.curves_txt})
     if(!out->empty() && same_file(*out, o.input))
       throw Usage_error("output '" + *out + "' would overwrite the input");
+}
+
+// The mesh the pipeline runs on: the input, or its refinement if it is a coarse
+// tessellation (see refine_tessellation()).
+struct Refinement
+{
+  bool refined = false;
+  Mesh mesh;                         // the refined mesh, if refined
+  std::vector<std::size_t> input_of; // per face of `mesh`: the face of the input it lies on
+};
+
+Refinement refine_if_coarse(const Mesh& input, const Tool_options& o)
+{
+  Refinement r;
+  if(o.no_refine || !PL::is_coarse_tessellation(input)) return r;
+  const std::vector<face_descriptor> source = PL::refine_tessellation(input, r.mesh);
+  r.input_of.reserve(source.size());
+  for(face_descriptor f : source) r.input_of.push_back(f.idx());
+  r.refined = true;
+  return r;
 }
 
 struct Curvature_result
@@ -194,31 +216,19 @@ void write_curvature_ply(const std::string& path, const Mesh& input, const Curva
   write_ply(path, out);
 }
 
-// The final mesh: the input cut along the layout (or, with --no-cut, the input with
-// its faces labelled), with its per-face results.
+// The final mesh: the mesh of the pipeline cut along the layout (or, with --no-cut, the
+// input with its faces labelled), with its per-face results.
 struct Result_mesh
 {
   Mesh mesh;
   std::size_t not_inserted = 0;
 };
 
-// input_face: per face of `input`, the face of the file it comes from (see read_input.h)
-Result_mesh make_result_mesh(const Mesh& input, const std::vector<std::size_t>& input_face, const Feature_graph_result& fg,
-                             const Layout& layout, bool cut)
+// The per-face results of `out` as the PLY's int properties, and a colour per cell type;
+// `cell`, `type`, `region` and `file_face` give them for a face of `out`.
+template <class Cell, class Type, class Region, class File_face>
+void write_face_results(Mesh& out, const Cell& cell, const Type& type, const Region& region, const File_face& file_face)
 {
-  Result_mesh r;
-  r.mesh = input;
-  Mesh& out = r.mesh;
-  auto patch = out.add_property_map<face_descriptor, std::size_t>("f:patch_id").first;
-  auto type = out.add_property_map<face_descriptor, PL::Cell_type>("f:cell_type").first;
-  auto source = out.add_property_map<face_descriptor, std::size_t>("f:source_id").first;
-  if(cut) r.not_inserted = PL::split_along_patch_layout(out, fg.graph, layout, patch, type, source);
-  else
-  {
-    PL::label_faces_with_patch_layout(out, fg.graph, layout, patch, type);
-    for(face_descriptor f : out.faces()) source[f] = f.idx();
-  }
-  // the properties written to the PLY, as ints
   auto p_patch = out.add_property_map<face_descriptor, int>("f:patch").first;
   auto p_type = out.add_property_map<face_descriptor, int>("f:patch_type").first;
   auto p_region = out.add_property_map<face_descriptor, int>("f:region").first;
@@ -226,17 +236,85 @@ Result_mesh make_result_mesh(const Mesh& input, const std::vector<std::size_t>& 
   auto color = out.add_property_map<face_descriptor, CGAL::IO::Color>("f:color").first;
   for(face_descriptor f : out.faces())
   {
-    p_patch[f] = int(patch[f]);
-    p_type[f] = int(type[f]);
-    p_source[f] = int(input_face[source[f]]);
-    p_region[f] = int(fg.region[source[f]]);
+    const std::size_t c = cell(f);
+    const PL::Cell_type t = type(f);
+    p_patch[f] = int(c);
+    p_type[f] = int(t);
+    p_source[f] = int(file_face(f));
+    p_region[f] = int(region(f));
     // face patches light, one colour each; fillets blue, node patches red
-    color[f] = type[f] == PL::Cell_type::FACE_PATCH ? color_of(patch[f], 0.25, 0.97)
-             : (type[f] == PL::Cell_type::FILLET ? CGAL::IO::Color(40, 90, 220) : CGAL::IO::Color(230, 60, 40));
+    color[f] = t == PL::Cell_type::FACE_PATCH ? color_of(c, 0.25, 0.97)
+             : (t == PL::Cell_type::FILLET ? CGAL::IO::Color(40, 90, 220) : CGAL::IO::Color(230, 60, 40));
   }
-  out.remove_property_map(patch);
-  out.remove_property_map(type);
-  out.remove_property_map(source);
+}
+
+// input_face: per face of `input.mesh`, the face of the file it comes from (see read_input.h);
+// `mesh` is the mesh of the pipeline (input.mesh or its refinement).
+Result_mesh make_result_mesh(const tool::Input_mesh& input, const Refinement& refinement, const Mesh& mesh,
+                             const Feature_graph_result& fg, const Layout& layout, bool cut)
+{
+  Result_mesh r;
+  auto file_face = [&](std::size_t f) { // of a face of `mesh`
+    return input.input_face[refinement.refined ? refinement.input_of[f] : f];
+  };
+  if(cut || !refinement.refined)
+  {
+    r.mesh = mesh;
+    Mesh& out = r.mesh;
+    auto patch = out.add_property_map<face_descriptor, std::size_t>("f:patch_id").first;
+    auto type = out.add_property_map<face_descriptor, PL::Cell_type>("f:cell_type").first;
+    auto source = out.add_property_map<face_descriptor, std::size_t>("f:source_id").first;
+    if(cut) r.not_inserted = PL::split_along_patch_layout(out, fg.graph, layout, patch, type, source);
+    else
+    {
+      PL::label_faces_with_patch_layout(out, fg.graph, layout, patch, type);
+      for(face_descriptor f : out.faces()) source[f] = f.idx();
+    }
+    write_face_results(out, [&](face_descriptor f) { return patch[f]; }, [&](face_descriptor f) { return type[f]; },
+                       [&](face_descriptor f) { return fg.region[source[f]]; },
+                       [&](face_descriptor f) { return file_face(source[f]); });
+    out.remove_property_map(patch);
+    out.remove_property_map(type);
+    out.remove_property_map(source);
+    return r;
+  }
+  // the input labelled from its refinement: each face by the cell that covers the most of its area
+  std::vector<std::size_t> patch(mesh.number_of_faces());
+  std::vector<PL::Cell_type> type(mesh.number_of_faces());
+  PL::label_faces_with_patch_layout(mesh, fg.graph, layout, boost::make_iterator_property_map(patch.begin(), get(boost::face_index, mesh)),
+                                    boost::make_iterator_property_map(type.begin(), get(boost::face_index, mesh)));
+  std::vector<std::map<std::size_t, std::pair<double, std::size_t>>> cover(input.mesh.number_of_faces()); // cell: area, a face
+  for(face_descriptor f : mesh.faces())
+  {
+    auto& c = cover[refinement.input_of[f.idx()]][patch[f.idx()]];
+    c.first += CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, mesh));
+    c.second = f.idx();
+  }
+  const std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> by(input.mesh.number_of_faces(), none); // per input face: a refined face of its cell
+  for(std::size_t f = 0; f < cover.size(); ++f)
+  {
+    double most = -1;
+    for(const auto& c : cover[f]) if(c.second.first > most) { most = c.second.first; by[f] = c.second.second; }
+  }
+  // a sliver of the input under no refined face's centre takes the cell of a neighbour
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(face_descriptor f : input.mesh.faces())
+    {
+      if(by[f.idx()] != none) continue;
+      for(auto h : CGAL::halfedges_around_face(input.mesh.halfedge(f), input.mesh))
+      {
+        const face_descriptor g = input.mesh.face(input.mesh.opposite(h));
+        if(g != Mesh::null_face() && by[g.idx()] != none) { by[f.idx()] = by[g.idx()]; changed = true; break; }
+      }
+    }
+  }
+  for(std::size_t& b : by) if(b == none) b = 0; // a component of the input with no refined face: none is made
+  r.mesh = input.mesh;
+  write_face_results(r.mesh, [&](face_descriptor f) { return patch[by[f.idx()]]; }, [&](face_descriptor f) { return type[by[f.idx()]]; },
+                     [&](face_descriptor f) { return fg.region[by[f.idx()]]; }, [&](face_descriptor f) { return input.input_face[f.idx()]; });
   return r;
 }
 
@@ -354,18 +432,19 @@ void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g, cons
   j.end_array();
 }
 
-void write_report(const std::string& path, const Tool_options& o, const tool::Input_mesh& input, const Curvature_result& c,
-                  const Feature_graph_result& fg, const std::vector<Feature_curve>& curves, const Layout& layout,
-                  const Result_mesh& result, const Stage_timer& timer)
+// `mesh`: the mesh of the pipeline (the input or its refinement)
+void write_report(const std::string& path, const Tool_options& o, const tool::Input_mesh& input, const Refinement& refinement,
+                  const Mesh& mesh, const Curvature_result& c, const Feature_graph_result& fg,
+                  const std::vector<Feature_curve>& curves, const Layout& layout, const Result_mesh& result,
+                  const Stage_timer& timer)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
-  const Mesh& mesh = input.mesh;
   Json_writer j(os);
   j.begin_object();
   j.field("input", o.input);
-  j.field("vertices", (unsigned long)mesh.number_of_vertices());
-  j.field("faces", (unsigned long)mesh.number_of_faces());
+  j.field("vertices", (unsigned long)input.mesh.number_of_vertices());
+  j.field("faces", (unsigned long)input.mesh.number_of_faces());
   const tool::Repairs& r = input.repairs; // what was done to the file's polygons to get that mesh
   j.key("repairs").begin_object();
   j.field("merged_duplicate_points", (unsigned long)r.merged_duplicate_points);
@@ -374,6 +453,11 @@ void write_report(const std::string& path, const Tool_options& o, const tool::In
   j.field("triangulated_polygons", (unsigned long)r.triangulated_polygons);
   j.field("removed_zero_area_faces", (unsigned long)r.removed_zero_area_faces);
   j.field("removed_isolated_vertices", (unsigned long)r.removed_isolated_vertices);
+  j.end_object();
+  j.key("refinement").begin_object(); // of a coarse tessellation: the mesh the pipeline ran on
+  j.field("refined", refinement.refined);
+  j.field("vertices", (unsigned long)mesh.number_of_vertices());
+  j.field("faces", (unsigned long)mesh.number_of_faces());
   j.end_object();
   j.key("parameters").begin_object();
   j.field("curvature_ball_radius", c.ball_radius);
@@ -410,19 +494,20 @@ int run(const Tool_options& o)
   Stage_timer io_timer, timer;
   timer.verbose = !o.quiet;
   const tool::Input_mesh input = io_timer.run("read", [&] { return tool::read_input(o.input); });
-  const Mesh& mesh = input.mesh;
+  const Refinement refinement = timer.run("refinement", [&] { return refine_if_coarse(input.mesh, o); });
+  const Mesh& mesh = refinement.refined ? refinement.mesh : input.mesh;
   const Curvature_result curv = timer.run("curvatures", [&] { return compute_curvatures(mesh, o); });
   const Feature_graph_result fg = timer.run("feature_graph", [&] { return compute_regions(mesh, curv, o); });
   const std::vector<Feature_curve> curves = timer.run("smoothing", [&] { return smooth_curves(mesh, curv, fg, o); });
   const Layout layout = timer.run("patch_layout", [&] { return compute_layout(mesh, curv, fg, curves); });
-  const Result_mesh result = timer.run(o.no_cut ? "labelling" : "cutting", [&] { return make_result_mesh(mesh, input.input_face, fg, layout, !o.no_cut); });
+  const Result_mesh result = timer.run(o.no_cut ? "labelling" : "cutting", [&] { return make_result_mesh(input, refinement, mesh, fg, layout, !o.no_cut); });
 
   if(!o.curvature_ply.empty()) write_curvature_ply(o.curvature_ply, mesh, curv);
   write_ply(o.output_ply, result.mesh);
   if(!o.curves_txt.empty()) write_curves_txt(o.curves_txt, mesh, layout);
-  if(!o.report_json.empty()) write_report(o.report_json, o, input, curv, fg, curves, layout, result, timer);
+  if(!o.report_json.empty()) write_report(o.report_json, o, input, refinement, mesh, curv, fg, curves, layout, result, timer);
 
-  std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces() << " faces\n";
+  std::cout << o.input << ": " << input.mesh.number_of_vertices() << " vertices, " << input.mesh.number_of_faces() << " faces\n";
   if(input.repairs.any())
   {
     const tool::Repairs& r = input.repairs;
@@ -432,6 +517,9 @@ int run(const Tool_options& o)
               << r.removed_zero_area_faces << " zero-area faces removed, " << r.removed_isolated_vertices
               << " isolated vertices removed\n";
   }
+  if(refinement.refined)
+    std::cout << "refined (a coarse tessellation): " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
+              << " faces\n";
   std::cout << "feature graph: " << fg.graph.regions.size() << " faces, "
             << fg.graph.number_of_feature_edges() << " edges (" << fg.graph.number_of_creases() << " creases), "
             << fg.graph.nodes.size() << " nodes (" << fg.graph.number_of_corners() << " corners)"

@@ -32,6 +32,7 @@ struct Tool_options
   bool raw_feature_curves = false;   // --raw-feature-curves
   std::string curves_txt;            // --curves
   bool no_cut = false;               // --no-cut
+  bool no_refine = false;            // --no-refine
   bool quiet = false;                // --quiet
   bool help = false;
 };
@@ -40,8 +41,8 @@ inline const char* usage_text()
 {
   return
     "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curves CURVES.polylines.txt]\n"
-    "                    [--tau X] [--t X] [--sharpness-angle DEG] [--smoothing-steps N] [--no-cut] [--quiet] [--help]\n"
-    "                    [--curvature CURV.ply] [--raw-feature-curves] [--curvature-radius R]\n"
+    "                    [--tau X] [--t X] [--sharpness-angle DEG] [--smoothing-steps N] [--no-cut] [--no-refine]\n"
+    "                    [--quiet] [--help] [--curvature CURV.ply] [--raw-feature-curves] [--curvature-radius R]\n"
     "\n"
     "Computes the patch layout of the triangle mesh INPUT (OFF, OBJ, PLY or STL).\n"
     "\n"
@@ -50,6 +51,10 @@ inline const char* usage_text()
     "                          source_face, and a colour per type (default: INPUT.patches.ply)\n"
     "  --curves FILE           every layout curve, one polyline a line: n x1 y1 z1 ... xn yn zn\n"
     "  --no-cut                label the input faces instead of cutting the mesh\n"
+    "  --no-refine             run on INPUT as it is: a coarse tessellation (a CAD system's STL\n"
+    "                          export: long thin triangles, curved faces as facets) is otherwise\n"
+    "                          refined first, and -o writes the refined mesh cut (with --no-cut:\n"
+    "                          the input, each face labelled by the cell that covers most of it)\n"
     "  --quiet                 no progress lines on stderr\n"
     "  --report REPORT.json    counts, parameters and timings as JSON\n"
     "  --curvature CURV.ply    the mesh with per-vertex k_max, k_min, dmin_x, dmin_y, dmin_z\n"
@@ -113,6 +118,7 @@ inline Tool_options parse_tool_options(int argc, char** argv)
     else if(a == "--raw-feature-curves") o.raw_feature_curves = true;
     else if(a == "--curves") o.curves_txt = need_value(i);
     else if(a == "--no-cut") o.no_cut = true;
+    else if(a == "--no-refine") o.no_refine = true;
     else if(a == "--quiet") o.quiet = true;
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
     else if(o.input.empty()) o.input = a;

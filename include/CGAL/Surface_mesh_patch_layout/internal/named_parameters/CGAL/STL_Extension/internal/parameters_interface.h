@@ -52,3 +52,4 @@ CGAL_add_named_parameter(convolution_support_t, convolution_support, convolution
 CGAL_add_named_parameter(node_split_angle_t, node_split_angle, node_split_angle)
 // caller-provided face curvatures (face -> Principal_curvatures)
 CGAL_add_named_parameter(face_curvature_map_t, face_curvature_map, face_curvature_map)
+CGAL_add_named_parameter(target_edge_length_t, target_edge_length, target_edge_length)
