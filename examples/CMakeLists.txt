@@ -2,6 +2,12 @@
 add_executable(patch_layout patch_layout/patch_layout.cpp)
 target_link_libraries(patch_layout PRIVATE CGAL::Surface_mesh_patch_layout)
 
+# The sanitized build (scripts/run.sh sanitize) needs the tool only: the examples run in
+# the Release and CGAL 6 builds, and each CGAL translation unit takes minutes under ASan.
+if(SMPL_SANITIZE)
+  return()
+endif()
+
 # The pipeline on a Polyhedron_3: the functions are generic.
 add_executable(patch_layout_on_polyhedron patch_layout_on_polyhedron.cpp)
 target_link_libraries(patch_layout_on_polyhedron PRIVATE CGAL::Surface_mesh_patch_layout)

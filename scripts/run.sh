@@ -3,7 +3,7 @@
 # configures and builds in Release, then
 #   scripts/run.sh demo   runs the patch_layout tool on the part shipped in data/
 #   scripts/run.sh test   runs the whole test suite through ctest
-#   scripts/run.sh sanitize  builds the tests and the tool with ASan + UBSan (build-sanitize/) and runs them
+#   scripts/run.sh sanitize  builds the tests and the tool with ASan + UBSan (build-sanitize/, -O1 -g1) and runs them
 #   scripts/run.sh cgal6 TARBALL  unpacks CGAL 6.x's release TARBALL (e.g. ../shared/cgal/cgal-6.1.1.tar.xz),
 #                            builds the tests and examples against it (build-cgal6/) and runs them
 # Idempotent: packages already installed and an up-to-date build are not redone.
@@ -45,7 +45,9 @@ case "$mode" in
     ;;
   sanitize)
     san="${SMPL_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
-    cmake -S "$root" -B "$san" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMPL_SANITIZE=ON -DSMPL_BUILD_BENCHMARKS=OFF \
+    # -O1 -g1: line tables for the reports, in less than half the compile time of -O2 -g
+    cmake -S "$root" -B "$san" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+      -DSMPL_SANITIZE=ON -DSMPL_BUILD_BENCHMARKS=OFF \
       > "$san.configure.log" 2>&1 || { cat "$san.configure.log"; exit 1; }
     cmake --build "$san" -j "$jobs"
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -24,6 +24,9 @@ if(SMPL_BUILD_EXAMPLES)
   add_test(NAME tool_runs_on_shipped_part
            COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:patch_layout> -DDATA=${PROJECT_SOURCE_DIR}/data
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tool_work -P ${CMAKE_CURRENT_SOURCE_DIR}/tool_tests.cmake)
+endif()
+# the examples (not built with SMPL_SANITIZE, see examples/CMakeLists.txt)
+if(SMPL_BUILD_EXAMPLES AND NOT SMPL_SANITIZE)
   # the example on a Polyhedron_3 finds the B-rep of demo_box: 6 planes, 12 fillets, 8 corners
   add_test(NAME example_patch_layout_on_polyhedron
            COMMAND patch_layout_on_polyhedron ${PROJECT_SOURCE_DIR}/data/demo_box.off)
