@@ -249,13 +249,6 @@ expect_one_error_line()
 # a fin on an edge of a tetrahedron: three faces at one edge
 set(tet_v "0 0 0\n1 0 0\n0 1 0\n0 0 1\n")
 set(tet_f "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
-file(WRITE "${WORK}/fin.off" "OFF\n5 5 0\n${tet_v}1 1 1\n${tet_f}3 0 1 4\n")
-expect_exit(1 "${TOOL}" "${WORK}/fin.off")
-expect_one_error_line()
-string(FIND "${last_stderr}" "non-manifold edges" pos)
-if(pos EQUAL -1)
-  message(FATAL_ERROR "the non-manifold edge is not named in: ${last_stderr}")
-endif()
 
 # input it repairs, and says so: polygons triangulated, duplicate and isolated points,
 # a vertex shared by two surfaces split
@@ -284,6 +277,16 @@ file(WRITE "${WORK}/tet_isolated.off" "OFF\n6 4 0\n${tet_v}5 5 5\n-5 -5 -5\n${te
 expect_repair(tet_isolated.off removed_isolated_vertices 2)
 file(WRITE "${WORK}/bowtie.off" "OFF\n7 8 0\n${tet_v}-1 0 0\n0 -1 0\n0 0 -1\n${tet_f}3 0 4 5\n3 0 6 4\n3 0 5 6\n3 4 6 5\n")
 expect_repair(bowtie.off split_non_manifold_vertices 1)
+# a fin on an edge of a tetrahedron (three faces at one edge) is split off as a surface of
+# its own, as CGAL's orient_polygon_soup() does; a triangle stored twice (once reversed) is one
+file(WRITE "${WORK}/fin.off" "OFF\n5 5 0\n${tet_v}1 1 1\n${tet_f}3 0 1 4\n")
+expect_repair(fin.off split_non_manifold_edges 1)
+string(JSON fin_faces GET "${last_report}" faces)
+if(NOT fin_faces EQUAL 5)
+  message(FATAL_ERROR "the fin's tetrahedron came out with ${fin_faces} faces, not 5")
+endif()
+file(WRITE "${WORK}/twice.off" "OFF\n4 5 0\n${tet_v}${tet_f}3 0 1 2\n")
+expect_repair(twice.off merged_duplicate_polygons 1)
 # a cap: a zero-area triangle with a corner on its opposite edge, removed by a flip
 file(WRITE "${WORK}/cap.off" "OFF\n5 6 0\n${tet_v}0.5 0.5 0\n3 0 2 4\n3 4 2 1\n3 4 1 0\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
 expect_repair(cap.off removed_zero_area_faces 1)

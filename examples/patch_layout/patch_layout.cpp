@@ -449,6 +449,8 @@ void write_report(const std::string& path, const Tool_options& o, const tool::In
   j.key("repairs").begin_object();
   j.field("merged_duplicate_points", (unsigned long)r.merged_duplicate_points);
   j.field("removed_degenerate_polygons", (unsigned long)r.removed_degenerate_polygons);
+  j.field("merged_duplicate_polygons", (unsigned long)r.merged_duplicate_polygons);
+  j.field("split_non_manifold_edges", (unsigned long)r.split_non_manifold_edges);
   j.field("split_non_manifold_vertices", (unsigned long)r.split_non_manifold_vertices);
   j.field("triangulated_polygons", (unsigned long)r.triangulated_polygons);
   j.field("removed_zero_area_faces", (unsigned long)r.removed_zero_area_faces);
@@ -512,8 +514,10 @@ int run(const Tool_options& o)
   {
     const tool::Repairs& r = input.repairs;
     std::cout << "input repaired: " << r.merged_duplicate_points << " duplicate points merged, "
-              << r.removed_degenerate_polygons << " degenerate polygons removed, " << r.split_non_manifold_vertices
-              << " non-manifold vertices split, " << r.triangulated_polygons << " polygons triangulated, "
+              << r.removed_degenerate_polygons << " degenerate polygons removed, " << r.merged_duplicate_polygons
+              << " duplicate triangles merged, " << r.split_non_manifold_edges << " non-manifold edges split, "
+              << r.split_non_manifold_vertices << " points duplicated to split those and non-manifold vertices, "
+              << r.triangulated_polygons << " polygons triangulated, "
               << r.removed_zero_area_faces << " zero-area faces removed, " << r.removed_isolated_vertices
               << " isolated vertices removed\n";
   }

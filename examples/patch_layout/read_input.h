@@ -49,14 +49,16 @@ struct Repairs
 {
   std::size_t merged_duplicate_points = 0;  // points at the same position as an earlier one
   std::size_t removed_degenerate_polygons = 0; // with fewer than 3 distinct corners, or repeated
-  std::size_t split_non_manifold_vertices = 0; // copies made to separate the fans of a vertex
+  std::size_t merged_duplicate_polygons = 0; // triangles with the same corners as an earlier one
+  std::size_t split_non_manifold_edges = 0; // edges of more than two faces, split into manifold surfaces
+  std::size_t split_non_manifold_vertices = 0; // copies of points made to separate the fans of a vertex or an edge
   std::size_t triangulated_polygons = 0;    // polygons with more than 3 corners
   std::size_t removed_zero_area_faces = 0;  // needles and caps, removed by edge collapses and flips
   std::size_t removed_isolated_vertices = 0;
   bool any() const
   {
-    return merged_duplicate_points + removed_degenerate_polygons + split_non_manifold_vertices + triangulated_polygons +
-           removed_zero_area_faces + removed_isolated_vertices > 0;
+    return merged_duplicate_points + removed_degenerate_polygons + merged_duplicate_polygons + split_non_manifold_edges +
+           split_non_manifold_vertices + triangulated_polygons + removed_zero_area_faces + removed_isolated_vertices > 0;
   }
 };
 
@@ -257,20 +259,51 @@ inline Input_mesh read_input(const std::string& path)
     polygons.swap(triangles);
     origin.swap(triangle_origin);
   }
-  // an edge shared by more than two faces has no consistent surface around it
+  // the same triangle twice (an STL that stores some triangles twice, with either
+  // orientation): the first is kept. CGAL's merge_duplicate_polygons_in_polygon_soup()
+  // does the same but does not say which polygons it kept, and `origin` must follow them.
   {
-    std::map<std::pair<std::size_t, std::size_t>, int> uses;
+    std::vector<std::pair<std::array<std::size_t, 3>, std::size_t>> keys; // sorted corners, polygon
+    keys.reserve(polygons.size());
+    for(std::size_t i = 0; i < polygons.size(); ++i)
+    {
+      std::array<std::size_t, 3> c = {polygons[i][0], polygons[i][1], polygons[i][2]};
+      std::sort(c.begin(), c.end());
+      keys.emplace_back(c, i);
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<char> duplicate(polygons.size(), 0);
+    for(std::size_t k = 1; k < keys.size(); ++k)
+      if(keys[k].first == keys[k - 1].first) duplicate[keys[k].second] = 1;
+    std::vector<std::vector<std::size_t>> kept;
+    std::vector<std::size_t> kept_origin;
+    for(std::size_t i = 0; i < polygons.size(); ++i)
+    {
+      if(duplicate[i]) { ++r.merged_duplicate_polygons; continue; }
+      kept.push_back(std::move(polygons[i]));
+      kept_origin.push_back(origin[i]);
+    }
+    polygons.swap(kept);
+    origin.swap(kept_origin);
+  }
+  // edges shared by more than two faces: orient_polygon_soup() below duplicates their
+  // points until each surface around them is a manifold of its own
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> edges; // sorted: a run per edge
+    edges.reserve(3 * polygons.size());
     for(const auto& p : polygons)
-      for(std::size_t k = 0; k < p.size(); ++k)
-        ++uses[std::minmax(p[k], p[(k + 1) % p.size()])];
-    std::size_t non_manifold = 0;
-    for(const auto& u : uses) if(u.second > 2) ++non_manifold;
-    if(non_manifold > 0)
-      throw Input_error("'" + path + "' has " + std::to_string(non_manifold) +
-                        " edges shared by more than two faces (non-manifold edges): cannot lay out such a surface");
+      for(std::size_t k = 0; k < p.size(); ++k) edges.push_back(std::minmax(p[k], p[(k + 1) % p.size()]));
+    std::sort(edges.begin(), edges.end());
+    for(std::size_t k = 0; k < edges.size();)
+    {
+      std::size_t end = k + 1;
+      while(end < edges.size() && edges[end] == edges[k]) ++end;
+      if(end - k > 2) ++r.split_non_manifold_edges;
+      k = end;
+    }
   }
   const std::size_t before_orient = points.size();
-  PMP::orient_polygon_soup(points, polygons); // splits non-manifold vertices, keeps the order of the polygons
+  PMP::orient_polygon_soup(points, polygons); // splits non-manifold edges and vertices, keeps the order of the polygons
   r.split_non_manifold_vertices = points.size() - before_orient;
   if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
     throw Input_error("'" + path + "' cannot be made an oriented manifold surface");

@@ -46,9 +46,13 @@ constexpr double tessellation_crease_angle = 30;
 // The refined edge length: this quantile of the tessellation's edge lengths, which are
 // the chords of the tightest curves (the ends of the facet strips of the smallest fillets).
 constexpr double refined_edge_quantile = 0.05;
-// Without `maximum_number_of_faces`: the refined mesh has at most this many faces (or as
-// many as the input, if that is more).
-constexpr std::size_t default_maximum_refined_faces = 1000000;
+// Without `maximum_number_of_faces`: the refined mesh has at most about this many faces
+// (or as many as the input, if that is more). The remeshing takes most of the time of the
+// refinement, some 5 to 10 seconds per 100,000 faces made.
+constexpr std::size_t default_maximum_refined_faces = 300000;
+// The mean edge of isotropic_remeshing()'s result, as a fraction of its target (it splits
+// edges above 4/3 of the target and collapses those below 4/5).
+constexpr double remeshed_edge_ratio = 0.85;
 
 inline double aspect_ratio(const Vec3& a, const Vec3& b, const Vec3& c)
 {
@@ -141,13 +145,14 @@ blend that one triangle spans.
     \cgalParamDescription{the edge length of the refined mesh}
     \cgalParamType{`double`}
     \cgalParamDefault{the 5th percentile of the edge lengths of `tm` (the chords of its
-      tightest curves), enlarged where needed so that `refined` has at most
+      tightest curves), enlarged where needed so that `refined` has at most about
       `maximum_number_of_faces` faces}
   \cgalParamNEnd
   \cgalParamNBegin{maximum_number_of_faces}
     \cgalParamDescription{the most faces the default edge length gives `refined`}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{a million, or the number of faces of `tm` if that is more}
+    \cgalParamDefault{300,000, or the number of faces of `tm` if that is more (the remeshing
+      makes some 10,000 to 20,000 faces a second)}
   \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the iterations of `isotropic_remeshing()`}
@@ -213,7 +218,8 @@ refine_tessellation(const TriangleMesh& tm, TriangleMesh& refined, const NamedPa
     const std::size_t most = choose_parameter(get_parameter(np, internal_np::maximum_number_of_faces),
                                               (std::max)(internal::default_maximum_refined_faces, std::size_t(num_faces(tm))));
     // an equilateral triangle of edge l has the area sqrt(3) / 4 l^2
-    length = (std::max)(length, std::sqrt(4 * area / (std::sqrt(3.) * double((std::max<std::size_t>)(1, most)))));
+    length = (std::max)(length, std::sqrt(4 * area / (std::sqrt(3.) * double((std::max<std::size_t>)(1, most)))) /
+                                  internal::remeshed_edge_ratio);
   }
 
   // the creases of the tessellation: edges that turn by the crease angle or more, and the border
