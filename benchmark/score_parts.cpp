@@ -3,10 +3,11 @@
 //
 // Quality against B-rep ground truth, one row per part and method:
 //
-//   score_parts FOLDER [--no-peers] [--details] [--tau X]   (parts NAME.off with NAME.gt, as made by scripts/make_parts.py)
+//   score_parts FOLDER [--no-peers] [--details] [--tau X] [--refine]   (parts NAME.off with NAME.gt, as made by scripts/make_parts.py)
 //
 // --tau: our flatness threshold for every part instead of the default (to explore parts
-// whose primary surfaces are not all planes).
+// whose primary surfaces are not all planes). --refine: ours on every part refined first
+// (as the tool's --refine), not only on the coarse tessellations.
 // --details: after each part's row of ours, the mean best IoU of the B-rep surfaces of each
 // class, and one line per surface not matched (best IoU at most 0.8): its id, class, best
 // IoU and centroid, to find it in a picture.
@@ -149,13 +150,13 @@ void print_unmatched(const Part& p, const scoring::Partition_score& s)
   }
 }
 
-void score_ours(const std::string& name, const Part& p, bool details, double tau)
+void score_ours(const std::string& name, const Part& p, bool details, double tau, bool refine)
 {
   const auto start = std::chrono::steady_clock::now();
   // a coarse tessellation is refined first, as the tool does; input_of: per refined face, the face of the part
   Mesh m;
   std::vector<std::size_t> input_of;
-  if(PL::is_coarse_tessellation(p.mesh))
+  if(refine || PL::is_coarse_tessellation(p.mesh))
     for(face_descriptor f : PL::refine_tessellation(p.mesh, m)) input_of.push_back(std::size_t(f));
   else
     m = p.mesh;
@@ -197,18 +198,19 @@ void score_peer(const std::string& name, const char* method, const Part& p, cons
 
 int main(int argc, char** argv)
 {
-  bool peers = true, details = false;
+  bool peers = true, details = false, refine = false;
   double tau = 0; // 0: the default flatness threshold
   for(int i = 2; i < argc; ++i)
   {
     if(std::strcmp(argv[i], "--no-peers") == 0) peers = false;
     else if(std::strcmp(argv[i], "--details") == 0) details = true;
+    else if(std::strcmp(argv[i], "--refine") == 0) refine = true;
     else if(std::strcmp(argv[i], "--tau") == 0 && i + 1 < argc && (tau = std::atof(argv[i + 1])) > 0) ++i;
     else argc = 0;
   }
   if(argc < 2)
   {
-    std::cerr << "usage: score_parts FOLDER [--no-peers] [--details] [--tau X]\n";
+    std::cerr << "usage: score_parts FOLDER [--no-peers] [--details] [--tau X] [--refine]\n";
     return 2;
   }
   std::vector<std::string> names;
@@ -223,7 +225,7 @@ int main(int argc, char** argv)
   {
     Part p;
     if(!load(std::string(argv[1]) + "/" + n, p)) { std::printf("| %s | cannot read the part or its ground truth |\n", n.c_str()); status = 1; continue; }
-    try { score_ours(n, p, details, tau); }
+    try { score_ours(n, p, details, tau, refine); }
     catch(const std::exception& e) { std::printf("| %s | patch layout | error: %s |\n", n.c_str(), e.what()); status = 1; }
     if(!peers) continue;
     const double h = scoring::mean_edge_length(p.mesh);

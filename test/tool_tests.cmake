@@ -195,6 +195,13 @@ string(JSON raw_refined GET "${cadlike_raw}" refinement refined)
 if(raw_refined)
   message(FATAL_ERROR "--no-refine refined the mesh")
 endif()
+expect_exit(0 "${TOOL}" "${DATA}/demo_box.off" -o "${WORK}/demo_refined.ply" --quiet --refine --report "${WORK}/demo_refined.json")
+file(READ "${WORK}/demo_refined.json" demo_refined)
+string(JSON forced GET "${demo_refined}" refinement refined)
+if(NOT forced)
+  message(FATAL_ERROR "--refine did not refine demo_box")
+endif()
+expect_exit(2 "${TOOL}" "${DATA}/demo_box.off" --refine --no-refine)
 
 # bad arguments: exit 2
 expect_exit(2 "${TOOL}")

@@ -95,7 +95,7 @@ struct Refinement
 Refinement refine_if_coarse(const Mesh& input, const Tool_options& o)
 {
   Refinement r;
-  if(o.no_refine || !PL::is_coarse_tessellation(input)) return r;
+  if(o.no_refine || (!o.refine && !PL::is_coarse_tessellation(input))) return r;
   const std::vector<face_descriptor> source = PL::refine_tessellation(input, r.mesh);
   r.input_of.reserve(source.size());
   for(face_descriptor f : source) r.input_of.push_back(f.idx());
@@ -522,7 +522,7 @@ int run(const Tool_options& o)
               << " isolated vertices removed\n";
   }
   if(refinement.refined)
-    std::cout << "refined (a coarse tessellation): " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
+    std::cout << (o.refine ? "refined: " : "refined (a coarse tessellation): ") << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
               << " faces\n";
   std::cout << "feature graph: " << fg.graph.regions.size() << " faces, "
             << fg.graph.number_of_feature_edges() << " edges (" << fg.graph.number_of_creases() << " creases), "

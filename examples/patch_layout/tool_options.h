@@ -33,6 +33,7 @@ struct Tool_options
   std::string curves_txt;            // --curves
   bool no_cut = false;               // --no-cut
   bool no_refine = false;            // --no-refine
+  bool refine = false;               // --refine
   bool quiet = false;                // --quiet
   bool help = false;
 };
@@ -41,7 +42,7 @@ inline const char* usage_text()
 {
   return
     "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curves CURVES.polylines.txt]\n"
-    "                    [--tau X] [--t X] [--sharpness-angle DEG] [--smoothing-steps N] [--no-cut] [--no-refine]\n"
+    "                    [--tau X] [--t X] [--sharpness-angle DEG] [--smoothing-steps N] [--no-cut] [--[no-]refine]\n"
     "                    [--quiet] [--help] [--curvature CURV.ply] [--raw-feature-curves] [--curvature-radius R]\n"
     "\n"
     "Computes the patch layout of the triangle mesh INPUT (OFF, OBJ, PLY or STL).\n"
@@ -55,6 +56,8 @@ inline const char* usage_text()
     "                          export: long thin triangles, curved faces as facets) is otherwise\n"
     "                          refined first, and -o writes the refined mesh cut (with --no-cut:\n"
     "                          the input, each face labelled by the cell that covers most of it)\n"
+    "  --refine                refine INPUT first in any case (a mesh with two or three triangles\n"
+    "                          across its fillets)\n"
     "  --quiet                 no progress lines on stderr\n"
     "  --report REPORT.json    counts, parameters and timings as JSON\n"
     "  --curvature CURV.ply    the mesh with per-vertex k_max, k_min, dmin_x, dmin_y, dmin_z\n"
@@ -119,12 +122,14 @@ inline Tool_options parse_tool_options(int argc, char** argv)
     else if(a == "--curves") o.curves_txt = need_value(i);
     else if(a == "--no-cut") o.no_cut = true;
     else if(a == "--no-refine") o.no_refine = true;
+    else if(a == "--refine") o.refine = true;
     else if(a == "--quiet") o.quiet = true;
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
     else if(o.input.empty()) o.input = a;
     else throw Usage_error("more than one input file: '" + o.input + "' and '" + a + "'");
   }
   if(!o.help && o.input.empty()) throw Usage_error("no input file");
+  if(o.refine && o.no_refine) throw Usage_error("--refine and --no-refine exclude each other");
   if(!o.help && o.output_ply.empty())
   {
     const std::size_t dot = o.input.find_last_of('.');
