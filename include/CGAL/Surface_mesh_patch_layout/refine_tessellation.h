@@ -126,7 +126,7 @@ of the tessellation there that has four times the area of any other, so that a p
 stays flat up to a fillet tangent to it; else the mean of the face normals weighted by
 their angles), and the same construction along the creases with the tangents of their
 chains (where two creases meet at less than 30 degrees off a straight line). Planes stay
-planes; a cylinder split into facets that turn by 22.5 degrees comes back within 0.1 % of
+planes; a cylinder split into facets that turn by 22.5 degrees comes back within 0.2 % of
 its radius.
 
 A facet strip that turns by 30 degrees or more (a fillet of a quarter turn split into two
@@ -195,9 +195,6 @@ refine_tessellation(const TriangleMesh& tm, TriangleMesh& refined, const NamedPa
   auto point = [&](vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
 
   // the edge length
-  std::vector<double> lengths;
-  lengths.reserve(num_edges(tm));
-  for(edge_descriptor e : edges(tm)) lengths.push_back(distance(point(source(e, tm)), point(target(e, tm))));
   double length = choose_parameter(get_parameter(np, internal_np::target_edge_length), 0.);
   if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::target_edge_length_t>::value)
   {
@@ -206,6 +203,9 @@ refine_tessellation(const TriangleMesh& tm, TriangleMesh& refined, const NamedPa
   }
   else
   {
+    std::vector<double> lengths;
+    lengths.reserve(num_edges(tm));
+    for(edge_descriptor e : edges(tm)) lengths.push_back(distance(point(source(e, tm)), point(target(e, tm))));
     const std::size_t k = std::size_t(internal::refined_edge_quantile * double(lengths.size()));
     std::nth_element(lengths.begin(), lengths.begin() + k, lengths.end());
     length = lengths[k];

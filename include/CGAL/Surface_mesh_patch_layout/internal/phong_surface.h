@@ -13,6 +13,7 @@
 
 #include <CGAL/Union_find.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 
 #include <array>
 #include <cmath>
@@ -57,35 +58,31 @@ public:
   {
     corner_normal_.assign(num_halfedges(tm), Vec3());
     crease_tangent_.assign(num_halfedges(tm), Vec3());
-    // the planes of the tessellation (faces joined across nearly flat edges) and their areas
-    std::vector<face_descriptor> face_list(faces(tm).first, faces(tm).second);
-    std::vector<std::size_t> plane_of(num_halfedges(tm), 0); // by the index of the face's halfedge
+    // the planes of the tessellation (faces joined across nearly flat edges, by the index
+    // of one of their faces) and their areas
+    const auto fim = CGAL::get_initialized_face_index_map(tm);
+    std::vector<std::size_t> plane_of(num_faces(tm));
+    std::vector<double> plane_area(num_faces(tm), 0.);
     {
       CGAL::Union_find<std::size_t> planes;
-      std::vector<typename CGAL::Union_find<std::size_t>::handle> handle(face_list.size());
-      for(std::size_t i = 0; i < face_list.size(); ++i)
-      {
-        handle[i] = planes.make_set(i);
-        plane_of[get(him_, halfedge(face_list[i], tm))] = i;
-      }
+      std::vector<typename CGAL::Union_find<std::size_t>::handle> handle(num_faces(tm));
+      for(face_descriptor f : faces(tm)) handle[get(fim, f)] = planes.make_set(get(fim, f));
       const double flat = std::cos(tessellation_plane_angle * M_PI / 180);
-      for(std::size_t i = 0; i < face_list.size(); ++i)
-        for(halfedge_descriptor h : halfedges_around_face(halfedge(face_list[i], tm), tm))
+      for(face_descriptor f : faces(tm))
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
         {
           const face_descriptor g = face(opposite(h, tm), tm);
-          if(g == Graph_traits::null_face() || is_crease_(h)) continue;
-          if(dot(geometry_.normal(face_list[i]), geometry_.normal(g)) > flat)
-            planes.unify_sets(handle[i], handle[plane_of[get(him_, halfedge(g, tm))]]);
+          if(g != Graph_traits::null_face() && !is_crease_(h) && dot(geometry_.normal(f), geometry_.normal(g)) > flat)
+            planes.unify_sets(handle[get(fim, f)], handle[get(fim, g)]);
         }
-      plane_area_.assign(face_list.size(), 0.);
-      for(std::size_t i = 0; i < face_list.size(); ++i)
+      for(face_descriptor f : faces(tm))
       {
-        const std::size_t p = *planes.find(handle[i]);
-        plane_of[get(him_, halfedge(face_list[i], tm))] = p;
-        plane_area_[p] += area(face_list[i]);
+        const std::size_t p = *planes.find(handle[get(fim, f)]);
+        plane_of[get(fim, f)] = p;
+        plane_area[p] += area(f);
       }
     }
-    auto plane = [&](face_descriptor f) { return plane_of[get(him_, halfedge(f, tm))]; };
+    auto plane = [&](face_descriptor f) { return plane_of[get(fim, f)]; };
 
     for(vertex_descriptor v : vertices(tm))
     {
@@ -102,14 +99,14 @@ public:
         {
           const face_descriptor f = face(h, tm);
           mean += geometry_.normal(f) * corner_angle(h);
-          if(plane_area_[plane(f)] > plane_area_[largest]) largest = plane(f);
+          if(plane_area[plane(f)] > plane_area[largest]) largest = plane(f);
         }
         double second = 0;
         for(halfedge_descriptor h : sector)
-          if(plane(face(h, tm)) != largest && plane_area_[plane(face(h, tm))] > second)
-          { second = plane_area_[plane(face(h, tm))]; second_area_owner = plane(face(h, tm)); }
+          if(plane(face(h, tm)) != largest && plane_area[plane(face(h, tm))] > second)
+          { second = plane_area[plane(face(h, tm))]; second_area_owner = plane(face(h, tm)); }
         Vec3 n = normalized(mean);
-        if(second_area_owner == std::size_t(-1) || plane_area_[largest] >= dominant_plane_ratio * second)
+        if(second_area_owner == std::size_t(-1) || plane_area[largest] >= dominant_plane_ratio * second)
           for(halfedge_descriptor h : sector)
             if(plane(face(h, tm)) == largest) { n = geometry_.normal(face(h, tm)); break; }
         for(halfedge_descriptor h : sector) corner_normal_[get(him_, h)] = n;
@@ -194,7 +191,6 @@ private:
   Face_geometry<TriangleMesh, VertexPointMap> geometry_;
   HalfedgeIndexMap him_;
   const IsCrease& is_crease_;
-  std::vector<double> plane_area_;     // by plane (the index of one of its faces)
   std::vector<Vec3> corner_normal_;    // by halfedge index
   std::vector<Vec3> crease_tangent_;   // by halfedge index: at source(h), along the chain, if h is on one
 };
