@@ -303,6 +303,38 @@ TEST(FeatureGraph, ScaleInvariant)
   }
 }
 
+// The stages keep the curvatures they read in single precision: the same curvatures
+// stored in single precision give the same regions and graph as stored in double.
+TEST(FeatureGraph, SinglePrecisionCurvatureMapChangesNoResult)
+{
+  for(const char* name : {"small_box", "small_sharp_box", "holed_plate"})
+  {
+    const cad::Part p = cad::load(name);
+    const Mesh& m = p.mesh;
+    const auto fim = get(boost::face_index, m);
+    std::vector<PL::Principal_curvatures<K>> doubles(m.number_of_faces());
+    const auto in_double = boost::make_iterator_property_map(doubles.begin(), fim);
+    PL::estimate_face_principal_curvatures(m, in_double);
+    const PL::Single_precision_curvature_map<K, decltype(fim)> in_single(m.number_of_faces(), fim);
+    PL::estimate_face_principal_curvatures(m, in_single);
+    for(face_descriptor f : m.faces())
+    {
+      const PL::Principal_curvatures<K> c = get(in_single, f), d = doubles[f.idx()];
+      ASSERT_NEAR(c.k_max, d.k_max, 1e-6 * std::abs(d.k_max) + 1e-30) << name;
+      ASSERT_NEAR(c.k_min, d.k_min, 1e-6 * std::abs(d.k_max) + 1e-30) << name;
+      ASSERT_NEAR(CGAL::to_double(c.d_min * d.d_min), 1., 1e-6) << name;
+    }
+    std::vector<std::size_t> r_double(m.number_of_faces()), r_single(m.number_of_faces());
+    const Graph g_double = PL::compute_feature_graph(m, boost::make_iterator_property_map(r_double.begin(), fim),
+                                                     CGAL::parameters::face_curvature_map(in_double));
+    const Graph g_single = PL::compute_feature_graph(m, boost::make_iterator_property_map(r_single.begin(), fim),
+                                                     CGAL::parameters::face_curvature_map(in_single));
+    EXPECT_EQ(r_single, r_double) << name;
+    EXPECT_EQ(g_single.edges.size(), g_double.edges.size()) << name;
+    EXPECT_EQ(g_single.nodes.size(), g_double.nodes.size()) << name;
+  }
+}
+
 TEST(FeatureGraph, RobustToAddedNoise)
 {
   // Gaussian vertex noise of 2% of the fillet radius on top of the shipped noisy box.

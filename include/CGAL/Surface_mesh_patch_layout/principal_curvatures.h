@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -188,6 +189,45 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
 }
 
 } // namespace internal
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+
+A read-write property map of `Principal_curvatures<GeomTraits>` that stores them in
+single precision: 32 bytes a key instead of the 64 of `Principal_curvatures` with a
+double kernel. The stages of the pipeline keep the curvatures they read from a
+`face_curvature_map` in single precision, so that this map as the `face_curvature_map`
+(e.g. filled by `estimate_face_principal_curvatures()`) changes no result of theirs and
+halves the memory of the caller's curvatures. Copies share their storage.
+
+\tparam GeomTraits a model of `Kernel`
+\tparam IndexMap a readable property map from the keys (faces or vertices) to indices in
+        `[0, n)`, e.g. `boost::property_map<Mesh, boost::face_index_t>::const_type`
+*/
+template <class GeomTraits, class IndexMap>
+class Single_precision_curvature_map
+{
+public:
+  typedef typename boost::property_traits<IndexMap>::key_type key_type; ///< a face or vertex descriptor
+  typedef Principal_curvatures<GeomTraits> value_type;                  ///< read and written as this
+  typedef value_type reference;
+  typedef boost::read_write_property_map_tag category;
+
+  Single_precision_curvature_map() = default;
+  /// a map of `n` keys (zero curvatures), indexed by `index`
+  Single_precision_curvature_map(std::size_t n, IndexMap index)
+    : m_frames(std::make_shared<std::vector<internal::Stored_frame>>(n)), m_index(index)
+  {}
+
+  friend value_type get(const Single_precision_curvature_map& m, key_type k)
+  { return internal::to_principal_curvatures<GeomTraits>((*m.m_frames)[get(m.m_index, k)].frame()); }
+  friend void put(const Single_precision_curvature_map& m, key_type k, const value_type& c)
+  { (*m.m_frames)[get(m.m_index, k)] = internal::to_principal_frame(c); }
+
+private:
+  std::shared_ptr<std::vector<internal::Stored_frame>> m_frames;
+  IndexMap m_index;
+};
 
 /*!
 \ingroup PkgSurfaceMeshPatchLayoutRef

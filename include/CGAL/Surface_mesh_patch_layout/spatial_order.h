@@ -71,25 +71,25 @@ std::vector<std::size_t> sort_polygon_soup_spatially(PointRange& points, Polygon
   }
   Points().swap(old_points);
 
-  std::vector<std::pair<std::size_t, std::size_t>> key(polygons.size()); // (smallest corner, old index)
+  // the polygons by their smallest corner, ties in their order: a counting sort (linear)
+  std::vector<std::size_t> smallest(polygons.size());
+  std::vector<std::size_t> start(order.size() + 2, 0); // the last bucket: polygons without corners
   for(std::size_t i = 0; i < polygons.size(); ++i)
   {
-    std::size_t smallest = old_points.max_size();
+    std::size_t s = order.size();
     for(auto& v : polygons[i])
     {
       v = static_cast<std::decay_t<decltype(v)>>(new_index[v]);
-      smallest = (std::min)(smallest, std::size_t(v));
+      s = (std::min)(s, std::size_t(v));
     }
-    key[i] = {smallest, i};
+    smallest[i] = s;
+    ++start[s + 1];
   }
-  std::sort(key.begin(), key.end());
-  PolygonRange sorted(polygons.size());
+  for(std::size_t k = 0; k + 1 < start.size(); ++k) start[k + 1] += start[k];
   std::vector<std::size_t> old_polygon(polygons.size());
-  for(std::size_t k = 0; k < key.size(); ++k)
-  {
-    old_polygon[k] = key[k].second;
-    sorted[k] = std::move(polygons[key[k].second]);
-  }
+  for(std::size_t i = 0; i < polygons.size(); ++i) old_polygon[start[smallest[i]]++] = i;
+  PolygonRange sorted(polygons.size());
+  for(std::size_t k = 0; k < old_polygon.size(); ++k) sorted[k] = std::move(polygons[old_polygon[k]]);
   polygons.swap(sorted);
   return old_polygon;
 }
