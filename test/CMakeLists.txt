@@ -13,8 +13,10 @@ add_executable(smpl_tests
   test_polyhedron.cpp
   test_detect_creases.cpp
   test_creases_in_layout.cpp
-  test_refine_tessellation.cpp)
-target_include_directories(smpl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  test_refine_tessellation.cpp
+  test_tool_input.cpp)
+# test_tool_input.cpp: the patch_layout tool's reading and repair
+target_include_directories(smpl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples/patch_layout)
 target_link_libraries(smpl_tests PRIVATE CGAL::Surface_mesh_patch_layout GTest::gtest GTest::gtest_main)
 target_compile_definitions(smpl_tests PRIVATE SMPL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(smpl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -5,7 +5,9 @@
 // Each stage is a function below; main() reads, runs the stages, writes the outputs.
 
 #include "json_writer.h"
+#include "large_page_allocation.h"
 #include "read_input.h"
+#include "stage_timer.h"
 #include "tool_options.h"
 
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
@@ -20,6 +22,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
+
+#if defined(__unix__)
+#include <sys/resource.h>
+#endif
 
 #include <chrono>
 #include <cmath>
@@ -45,28 +51,7 @@ namespace {
 
 using tool::Input_error;
 
-// Wall-clock seconds per stage, in the order they ran.
-struct Stage_timer
-{
-  std::vector<std::pair<std::string, double>> stages;
-  bool verbose = false; // a progress line on stderr for each stage longer than a second
-  template <class F> auto run(const std::string& name, F&& f)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    struct Record
-    {
-      Stage_timer* t; std::string n; std::chrono::steady_clock::time_point s;
-      ~Record()
-      {
-        const double d = std::chrono::duration<double>(std::chrono::steady_clock::now() - s).count();
-        t->stages.emplace_back(n, d);
-        if(t->verbose && d > 1.) std::cerr << "patch_layout: " << n << " took " << d << " s\n";
-      }
-    } record{this, name, start};
-    return f();
-  }
-  double total() const { double s = 0; for(const auto& st : stages) s += st.second; return s; }
-};
+using tool::Stage_timer;
 
 bool same_file(const std::string& a, const std::string& b)
 {
@@ -103,32 +88,47 @@ Refinement refine_if_coarse(const Mesh& input, const Tool_options& o)
   return r;
 }
 
+// the face curvatures in single precision: what the stages keep of them, at half the memory
+typedef PL::Single_precision_curvature_map<K, boost::property_map<Mesh, boost::face_index_t>::const_type> Face_curvature_map;
+
 struct Curvature_result
 {
   double ball_radius = 0;
-  std::vector<Curvatures> vertex, face; // indexed by vertex / face index
-  std::vector<bool> crease;             // by edge index
+  Face_curvature_map face;
+  std::vector<Curvatures> vertex; // by vertex index, only for the curvature PLY
+  std::vector<bool> crease;       // by edge index
+  void release_arrays()
+  {
+    face = Face_curvature_map();
+    std::vector<Curvatures>().swap(vertex);
+    std::vector<bool>().swap(crease);
+  }
 };
 
+// The face curvatures of the pipeline, which do not cross the creases; the vertex
+// curvatures (across all edges) only for the curvature PLY.
 Curvature_result compute_curvatures(const Mesh& mesh, const Tool_options& o)
 {
   Curvature_result r;
-  r.vertex.resize(mesh.number_of_vertices());
-  r.face.resize(mesh.number_of_faces());
-  auto vcm = boost::make_iterator_property_map(r.vertex.begin(), get(boost::vertex_index, mesh));
-  auto fcm = boost::make_iterator_property_map(r.face.begin(), get(boost::face_index, mesh));
-  // without --curvature-radius the library picks the radius (larger on noisy meshes)
-  const auto parallel = CGAL::parameters::concurrency_tag(CGAL::Parallel_if_available_tag());
-  r.ball_radius = o.ball_radius ? PL::estimate_vertex_principal_curvatures(mesh, vcm, parallel.ball_radius(*o.ball_radius))
-                                : PL::estimate_vertex_principal_curvatures(mesh, vcm, parallel);
-  // the creases first: the face curvatures do not cross them
+  r.face = Face_curvature_map(mesh.number_of_faces(), get(boost::face_index, mesh));
+  const Face_curvature_map& fcm = r.face;
   r.crease.assign(mesh.number_of_edges(), false);
   auto creases = boost::make_iterator_property_map(r.crease.begin(), get(boost::edge_index, mesh));
   const bool any_crease = o.sharpness_angle < 180 &&
                           PL::detect_creases(mesh, creases, CGAL::parameters::sharpness_angle(o.sharpness_angle)) > 0;
-  if(!any_crease) PL::average_principal_curvatures_per_face(mesh, vcm, fcm);
-  else if(o.ball_radius) PL::estimate_face_principal_curvatures(mesh, fcm, parallel.ball_radius(*o.ball_radius).edge_is_feature_map(creases));
-  else PL::estimate_face_principal_curvatures(mesh, fcm, parallel.edge_is_feature_map(creases));
+  // without --curvature-radius the library picks the radius (larger on noisy meshes)
+  const auto parallel = CGAL::parameters::concurrency_tag(CGAL::Parallel_if_available_tag());
+  auto with_radius = [&](auto&& estimate) { return o.ball_radius ? estimate(parallel.ball_radius(*o.ball_radius)) : estimate(parallel); };
+  if(!o.curvature_ply.empty()) // for the file only: the pipeline's are the face curvatures below, with or without it
+  {
+    r.vertex.resize(mesh.number_of_vertices());
+    auto vcm = boost::make_iterator_property_map(r.vertex.begin(), get(boost::vertex_index, mesh));
+    with_radius([&](const auto& np) { return PL::estimate_vertex_principal_curvatures(mesh, vcm, np); });
+  }
+  if(any_crease)
+    r.ball_radius = with_radius([&](const auto& np) { return PL::estimate_face_principal_curvatures(mesh, fcm, np.edge_is_feature_map(creases)); });
+  else
+    r.ball_radius = with_radius([&](const auto& np) { return PL::estimate_face_principal_curvatures(mesh, fcm, np); });
   return r;
 }
 
@@ -143,7 +143,7 @@ Feature_graph_result compute_regions(const Mesh& mesh, const Curvature_result& c
   Feature_graph_result r;
   r.region.assign(mesh.number_of_faces(), PL::no_region);
   auto region_map = boost::make_iterator_property_map(r.region.begin(), get(boost::face_index, mesh));
-  auto fcm = boost::make_iterator_property_map(c.face.begin(), get(boost::face_index, mesh));
+  const Face_curvature_map& fcm = c.face;
   // only the thresholds the user gave are passed: the others take the library defaults
   auto creases = boost::make_iterator_property_map(c.crease.begin(), get(boost::edge_index, mesh));
   auto np = CGAL::parameters::face_curvature_map(fcm).edge_is_feature_map(creases);
@@ -157,7 +157,7 @@ Feature_graph_result compute_regions(const Mesh& mesh, const Curvature_result& c
 std::vector<Feature_curve> smooth_curves(const Mesh& mesh, const Curvature_result& c, const Feature_graph_result& fg,
                                          const Tool_options& o)
 {
-  auto fcm = boost::make_iterator_property_map(c.face.begin(), get(boost::face_index, mesh));
+  const Face_curvature_map& fcm = c.face;
   const std::size_t steps = o.smoothing_steps ? *o.smoothing_steps : 200;
   return PL::smooth_feature_curves(mesh, fg.graph, CGAL::parameters::face_curvature_map(fcm).number_of_smoothing_steps(steps)
                                                      .concurrency_tag(CGAL::Parallel_if_available_tag()));
@@ -166,7 +166,7 @@ std::vector<Feature_curve> smooth_curves(const Mesh& mesh, const Curvature_resul
 Layout compute_layout(const Mesh& mesh, const Curvature_result& c, const Feature_graph_result& fg,
                       const std::vector<Feature_curve>& curves)
 {
-  auto fcm = boost::make_iterator_property_map(c.face.begin(), get(boost::face_index, mesh));
+  const Face_curvature_map& fcm = c.face;
   return PL::compute_patch_layout(mesh, fg.graph, curves, CGAL::parameters::face_curvature_map(fcm)
                                                      .concurrency_tag(CGAL::Parallel_if_available_tag()));
 }
@@ -248,10 +248,11 @@ void write_face_results(Mesh& out, const Cell& cell, const Type& type, const Reg
   }
 }
 
-// input_face: per face of `input.mesh`, the face of the file it comes from (see read_input.h);
-// `mesh` is the mesh of the pipeline (input.mesh or its refinement).
-Result_mesh make_result_mesh(const tool::Input_mesh& input, const Refinement& refinement, const Mesh& mesh,
-                             const Feature_graph_result& fg, const Layout& layout, bool cut)
+// The mesh of the pipeline (input.mesh or its refinement) cut, or input.mesh labelled: moved
+// into the result. input.input_face: per face of `input.mesh`, the face of the file it
+// comes from (see read_input.h).
+Result_mesh make_result_mesh(tool::Input_mesh& input, Refinement& refinement, const Feature_graph_result& fg,
+                             const Layout& layout, bool cut)
 {
   Result_mesh r;
   auto file_face = [&](std::size_t f) { // of a face of `mesh`
@@ -259,7 +260,7 @@ Result_mesh make_result_mesh(const tool::Input_mesh& input, const Refinement& re
   };
   if(cut || !refinement.refined)
   {
-    r.mesh = mesh;
+    r.mesh = std::move(refinement.refined ? refinement.mesh : input.mesh); // cut or labelled in place
     Mesh& out = r.mesh;
     auto patch = out.add_property_map<face_descriptor, std::size_t>("f:patch_id").first;
     auto type = out.add_property_map<face_descriptor, PL::Cell_type>("f:cell_type").first;
@@ -279,6 +280,7 @@ Result_mesh make_result_mesh(const tool::Input_mesh& input, const Refinement& re
     return r;
   }
   // the input labelled from its refinement: each face by the cell that covers the most of its area
+  const Mesh& mesh = refinement.mesh;
   std::vector<std::size_t> patch(mesh.number_of_faces());
   std::vector<PL::Cell_type> type(mesh.number_of_faces());
   PL::label_faces_with_patch_layout(mesh, fg.graph, layout, boost::make_iterator_property_map(patch.begin(), get(boost::face_index, mesh)),
@@ -312,23 +314,52 @@ Result_mesh make_result_mesh(const tool::Input_mesh& input, const Refinement& re
     }
   }
   for(std::size_t& b : by) if(b == none) b = 0; // a component of the input with no refined face: none is made
-  r.mesh = input.mesh;
+  r.mesh = std::move(input.mesh);
   write_face_results(r.mesh, [&](face_descriptor f) { return patch[by[f.idx()]]; }, [&](face_descriptor f) { return type[by[f.idx()]]; },
                      [&](face_descriptor f) { return fg.region[by[f.idx()]]; }, [&](face_descriptor f) { return input.input_face[f.idx()]; });
   return r;
 }
 
-void write_curves_txt(const std::string& path, const Mesh& mesh, const Layout& layout)
+// The points of every curve of the report and the curves file, taken on the mesh of the
+// pipeline before it is cut: per feature-graph edge its mesh vertices and its smoothed
+// curve, per layout curve its points; closed curves repeat their first point.
+struct Curve_points
+{
+  std::vector<std::vector<K::Point_3>> edge, smoothed, layout;
+};
+
+Curve_points curve_points(const Mesh& mesh, const Feature_graph& g, const std::vector<Feature_curve>& curves, const Layout& layout)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Curve_points c;
+  c.edge.resize(g.edges.size());
+  c.smoothed.resize(g.edges.size());
+  for(std::size_t e = 0; e < g.edges.size(); ++e)
+  {
+    for(vertex_descriptor v : g.edge_vertices(e, mesh)) c.edge[e].push_back(mesh.point(v));
+    if(g.edges[e].is_border() || g.edges[e].crease) continue;
+    for(const auto& l : curves[e].locations) c.smoothed[e].push_back(PMP::construct_point(l, mesh));
+    if(curves[e].closed && !c.smoothed[e].empty()) c.smoothed[e].push_back(c.smoothed[e].front());
+  }
+  for(const Layout::Curve& curve : layout.curves)
+  {
+    std::vector<K::Point_3> points;
+    for(const auto& l : curve.locations) points.push_back(PMP::construct_point(l, mesh));
+    if(curve.closed && !points.empty()) points.push_back(points.front());
+    c.layout.push_back(std::move(points));
+  }
+  return c;
+}
+
+void write_curves_txt(const std::string& path, const Curve_points& points)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
   os.precision(17);
-  for(const Layout::Curve& c : layout.curves)
+  for(const std::vector<K::Point_3>& curve : points.layout)
   {
-    const std::size_t n = c.locations.size() + (c.closed ? 1 : 0);
-    os << n;
-    for(std::size_t k = 0; k < n; ++k)
-      os << ' ' << CGAL::Polygon_mesh_processing::construct_point(c.locations[k % c.locations.size()], mesh);
+    os << curve.size();
+    for(const K::Point_3& p : curve) os << ' ' << p;
     os << '\n';
   }
   if(!os) throw Input_error("cannot write '" + path + "'");
@@ -378,7 +409,7 @@ void write_edge_curve(Json_writer& j, const Feature_graph& g, std::size_t e, con
   j.end_object();
 }
 
-void write_layout_curves(Json_writer& j, const Mesh& mesh, const Layout& layout)
+void write_layout_curves(Json_writer& j, const Layout& layout, const Curve_points& points)
 {
   for(std::size_t line = 0; line < layout.curves.size(); ++line)
   {
@@ -402,50 +433,61 @@ void write_layout_curves(Json_writer& j, const Mesh& mesh, const Layout& layout)
     j.field("closed", c.closed);
     j.field("curves_file_line", (unsigned long)(line + 1));
     j.key("points").begin_array();
-    for(const auto& l : c.locations) write_point(j, CGAL::Polygon_mesh_processing::construct_point(l, mesh));
-    if(c.closed && !c.locations.empty()) write_point(j, CGAL::Polygon_mesh_processing::construct_point(c.locations.front(), mesh));
+    for(const K::Point_3& p : points.layout[line]) write_point(j, p);
     j.end_array();
     j.end_object();
   }
 }
 
-void write_curves(Json_writer& j, const Mesh& mesh, const Feature_graph& g, const std::vector<Feature_curve>& curves,
-                  bool raw, const Layout& layout)
+void write_curves(Json_writer& j, const Feature_graph& g, const std::vector<Feature_curve>& curves, bool raw,
+                  const Layout& layout, const Curve_points& points)
 {
   j.key("curves").begin_array();
   for(std::size_t e = 0; e < g.edges.size(); ++e)
   {
-    std::vector<K::Point_3> edge_points;
-    for(vertex_descriptor v : g.edge_vertices(e, mesh)) edge_points.push_back(mesh.point(v));
     if(g.edges[e].is_border() || g.edges[e].crease)
     {
-      write_edge_curve(j, g, e, g.edges[e].crease ? "crease" : "border", edge_points, nullptr);
+      write_edge_curve(j, g, e, g.edges[e].crease ? "crease" : "border", points.edge[e], nullptr);
       continue;
     }
-    std::vector<K::Point_3> smoothed;
-    for(const auto& l : curves[e].locations) smoothed.push_back(CGAL::Polygon_mesh_processing::construct_point(l, mesh));
-    if(curves[e].closed && !smoothed.empty()) smoothed.push_back(smoothed.front());
-    write_edge_curve(j, g, e, "feature", smoothed, &curves[e].energy);
-    if(raw) write_edge_curve(j, g, e, "feature_raw", edge_points, nullptr);
+    write_edge_curve(j, g, e, "feature", points.smoothed[e], &curves[e].energy);
+    if(raw) write_edge_curve(j, g, e, "feature_raw", points.edge[e], nullptr);
   }
-  write_layout_curves(j, mesh, layout);
+  write_layout_curves(j, layout, points);
   j.end_array();
 }
 
-// `mesh`: the mesh of the pipeline (the input or its refinement)
-void write_report(const std::string& path, const Tool_options& o, const tool::Input_mesh& input, const Refinement& refinement,
-                  const Mesh& mesh, const Curvature_result& c, const Feature_graph_result& fg,
-                  const std::vector<Feature_curve>& curves, const Layout& layout, const Result_mesh& result,
-                  const Stage_timer& timer)
+// Peak resident memory of the process so far, in MB (0 where unknown).
+double peak_memory_mb()
+{
+#if defined(__unix__)
+  rusage usage;
+  if(getrusage(RUSAGE_SELF, &usage) == 0) return double(usage.ru_maxrss) / 1024.; // kB on Linux
+#endif
+  return 0;
+}
+
+struct Mesh_size
+{
+  std::size_t vertices = 0, faces = 0;
+  explicit Mesh_size(const Mesh& m) : vertices(m.number_of_vertices()), faces(m.number_of_faces()) {}
+};
+
+// input: the mesh read (after its repairs); pipeline: the mesh the pipeline ran on (the
+// input or its refinement), both before the cut
+void write_report(const std::string& path, const Tool_options& o, const tool::Repairs& r, const Mesh_size& input,
+                  bool refined, const Mesh_size& pipeline, double ball_radius, const Feature_graph_result& fg,
+                  const std::vector<Feature_curve>& curves, const Layout& layout, const Curve_points& points,
+                  const Result_mesh& result, const Stage_timer& timer)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
   Json_writer j(os);
   j.begin_object();
   j.field("input", o.input);
-  j.field("vertices", (unsigned long)input.mesh.number_of_vertices());
-  j.field("faces", (unsigned long)input.mesh.number_of_faces());
-  const tool::Repairs& r = input.repairs; // what was done to the file's polygons to get that mesh
+  j.field("vertices", (unsigned long)input.vertices);
+  j.field("faces", (unsigned long)input.faces);
+  // what was done to the file's polygons to get that mesh
   j.key("repairs").begin_object();
   j.field("merged_duplicate_points", (unsigned long)r.merged_duplicate_points);
   j.field("removed_degenerate_polygons", (unsigned long)r.removed_degenerate_polygons);
@@ -457,12 +499,12 @@ void write_report(const std::string& path, const Tool_options& o, const tool::In
   j.field("removed_isolated_vertices", (unsigned long)r.removed_isolated_vertices);
   j.end_object();
   j.key("refinement").begin_object(); // of a coarse tessellation: the mesh the pipeline ran on
-  j.field("refined", refinement.refined);
-  j.field("vertices", (unsigned long)mesh.number_of_vertices());
-  j.field("faces", (unsigned long)mesh.number_of_faces());
+  j.field("refined", refined);
+  j.field("vertices", (unsigned long)pipeline.vertices);
+  j.field("faces", (unsigned long)pipeline.faces);
   j.end_object();
   j.key("parameters").begin_object();
-  j.field("curvature_ball_radius", c.ball_radius);
+  j.field("curvature_ball_radius", ball_radius);
   j.field("flatness_threshold", fg.graph.flatness_threshold);
   j.field("stability_threshold", fg.graph.stability_threshold);
   j.field("smoothing_steps", (unsigned long)(o.smoothing_steps ? *o.smoothing_steps : 200));
@@ -480,11 +522,12 @@ void write_report(const std::string& path, const Tool_options& o, const tool::In
   j.field("output_faces", (unsigned long)result.mesh.number_of_faces());
   j.field("curve_pieces_not_inserted", (unsigned long)result.not_inserted);
   j.end_object();
-  write_curves(j, mesh, fg.graph, curves, o.raw_feature_curves, layout);
+  write_curves(j, fg.graph, curves, o.raw_feature_curves, layout, points);
   j.key("timings_s").begin_object();
-  for(const auto& st : timer.stages) j.field(st.first, st.second);
+  for(const auto& st : timer.stages()) j.field(st.first, st.second);
   j.field("total", timer.total());
   j.end_object();
+  j.field("peak_memory_mb", peak_memory_mb());
   j.end_object();
   os << '\n';
   if(!os) throw Input_error("cannot write '" + path + "'");
@@ -493,23 +536,33 @@ void write_report(const std::string& path, const Tool_options& o, const tool::In
 int run(const Tool_options& o)
 {
   check_outputs(o);
-  Stage_timer io_timer, timer;
-  timer.verbose = !o.quiet;
-  const tool::Input_mesh input = io_timer.run("read", [&] { return tool::read_input(o.input); });
-  const Refinement refinement = timer.run("refinement", [&] { return refine_if_coarse(input.mesh, o); });
+  Stage_timer timer(!o.quiet);
+  tool::Polygon_soup soup = timer.run("read", [&] { return tool::read_polygon_file(o.input); });
+  tool::Input_mesh input = timer.run("repair", [&] { return tool::repair_polygon_soup_into_mesh(std::move(soup), o.input); });
+  const Mesh_size input_size(input.mesh);
+  Refinement refinement = timer.run("refinement", [&] { return refine_if_coarse(input.mesh, o); });
   const Mesh& mesh = refinement.refined ? refinement.mesh : input.mesh;
-  const Curvature_result curv = timer.run("curvatures", [&] { return compute_curvatures(mesh, o); });
+  const Mesh_size pipeline_size(mesh);
+  Curvature_result curv = timer.run("curvatures", [&] { return compute_curvatures(mesh, o); });
   const Feature_graph_result fg = timer.run("feature_graph", [&] { return compute_regions(mesh, curv, o); });
   const std::vector<Feature_curve> curves = timer.run("smoothing", [&] { return smooth_curves(mesh, curv, fg, o); });
   const Layout layout = timer.run("patch_layout", [&] { return compute_layout(mesh, curv, fg, curves); });
-  const Result_mesh result = timer.run(o.no_cut ? "labelling" : "cutting", [&] { return make_result_mesh(input, refinement, mesh, fg, layout, !o.no_cut); });
+  // what is needed of the uncut mesh, then its memory to the cut
+  const Curve_points points = curve_points(mesh, fg.graph, curves, layout);
+  if(!o.curvature_ply.empty()) timer.run("write", [&] { write_curvature_ply(o.curvature_ply, mesh, curv); });
+  curv.release_arrays();
+  const Result_mesh result = timer.run(o.no_cut ? "labelling" : "cutting", [&] { return make_result_mesh(input, refinement, fg, layout, !o.no_cut); });
 
-  if(!o.curvature_ply.empty()) write_curvature_ply(o.curvature_ply, mesh, curv);
-  write_ply(o.output_ply, result.mesh);
-  if(!o.curves_txt.empty()) write_curves_txt(o.curves_txt, mesh, layout);
-  if(!o.report_json.empty()) write_report(o.report_json, o, input, refinement, mesh, curv, fg, curves, layout, result, timer);
+  timer.run("write", [&] {
+    write_ply(o.output_ply, result.mesh);
+    if(!o.curves_txt.empty()) write_curves_txt(o.curves_txt, points);
+  });
+  // the report last, with the time of everything before it
+  if(!o.report_json.empty())
+    write_report(o.report_json, o, input.repairs, input_size, refinement.refined, pipeline_size, curv.ball_radius, fg, curves,
+                 layout, points, result, timer);
 
-  std::cout << o.input << ": " << input.mesh.number_of_vertices() << " vertices, " << input.mesh.number_of_faces() << " faces\n";
+  std::cout << o.input << ": " << input_size.vertices << " vertices, " << input_size.faces << " faces\n";
   if(input.repairs.any())
   {
     const tool::Repairs& r = input.repairs;
@@ -522,15 +575,15 @@ int run(const Tool_options& o)
               << " isolated vertices removed\n";
   }
   if(refinement.refined)
-    std::cout << (o.refine ? "refined: " : "refined (a coarse tessellation): ") << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
-              << " faces\n";
+    std::cout << (o.refine ? "refined: " : "refined (a coarse tessellation): ") << pipeline_size.vertices << " vertices, "
+              << pipeline_size.faces << " faces\n";
   std::cout << "feature graph: " << fg.graph.regions.size() << " faces, "
             << fg.graph.number_of_feature_edges() << " edges (" << fg.graph.number_of_creases() << " creases), "
             << fg.graph.nodes.size() << " nodes (" << fg.graph.number_of_corners() << " corners)"
             << "\npatch layout: " << layout.number_of_cells(PL::Cell_type::FACE_PATCH) << " face patches, "
             << layout.number_of_cells(PL::Cell_type::FILLET) << " fillets, "
             << layout.number_of_cells(PL::Cell_type::NODE_PATCH) << " node patches"
-            << "\ntime: " << timer.total() << " s; wrote " << o.output_ply << "\n";
+            << "\ntime: " << timer.total() << " s, peak memory " << std::lround(peak_memory_mb()) << " MB; wrote " << o.output_ply << "\n";
   return 0;
 }
 
