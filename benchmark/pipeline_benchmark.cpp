@@ -14,6 +14,12 @@
 // heap memory they use beyond their input, per triangle and relative to the heap size of
 // the Surface_mesh (memory_ratio). A summary table with the ratios to the peers follows
 // Google Benchmark's output. Single-threaded unless a stage is given Parallel_tag.
+//
+// What the user of the patch_layout tool waits for, in the same run: the tool end to end
+// on the part's file (a process of its own, with all cores), its reading and repair of
+// the file alone, and CGAL's soup functions doing the same (read_polygon_soup(), the
+// merges of duplicate points and polygons, orient_polygon_soup(), the spatial order and
+// polygon_soup_to_polygon_mesh()); a second table sums them up.
 
 #include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
@@ -22,13 +28,16 @@
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/spatial_order.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 
 #include "peers.h"
+#include "read_input.h" // the patch_layout tool's reading and repair
 
 #include <benchmark/benchmark.h>
 
@@ -101,7 +110,7 @@ namespace {
 // Everything a stage needs from the stages before it, computed once per part.
 struct Part
 {
-  std::string name;
+  std::string name, path;
   Mesh mesh;
   std::size_t mesh_bytes = 0;       // heap size of the Surface_mesh
   std::size_t brep_surfaces = 26;   // proxies for VSA
@@ -125,6 +134,7 @@ std::unique_ptr<Part> load(const std::string& path)
 {
   auto p = std::make_unique<Part>();
   p->name = path.substr(path.find_last_of('/') + 1);
+  p->path = path;
   if(!CGAL::IO::read_polygon_mesh(path, p->mesh) || p->mesh.is_empty())
   {
     std::cerr << "cannot read " << path << "\n";
@@ -195,6 +205,24 @@ double mean_edge_length(const Mesh& m)
   double h = 0;
   for(auto e : m.edges()) h += std::sqrt(CGAL::squared_distance(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e)))));
   return h / double(m.number_of_edges());
+}
+
+// The file at `path` read and repaired with CGAL's polygon soup functions, in the order
+// the tool applies its own: the reference for tool::read_input().
+Mesh read_and_repair_with_cgal(const std::string& path)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::vector<K::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  Mesh m;
+  if(!CGAL::IO::read_polygon_soup(path, points, polygons)) return m;
+  PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+  PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
+  PMP::orient_polygon_soup(points, polygons);
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons)) return m;
+  PL::sort_polygon_soup_spatially(points, polygons);
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, m);
+  return m;
 }
 
 // with_memory: also measure the peak heap of one extra run (every stage does: where the
@@ -277,6 +305,19 @@ public:
                   peer("peer_jet_fitting_curvatures").c_str(), peer("peer_vsa").c_str(), peer("peer_plane_region_growing").c_str(),
                   peer("peer_sharp_edges_segmentation").c_str(), peer("peer_efficient_ransac").c_str());
     }
+    std::printf("\n| part | whole pipeline in spatial order (us/tri) | tool end to end (us/tri, x pipeline) | "
+                "read and repair (us/tri) | the same with CGAL's soup functions (us/tri, x ours) |\n|---|---|---|---|---|\n");
+    for(const auto& part : by_part)
+    {
+      auto get = [&](const char* stage) { auto it = part.second.find(stage); return it == part.second.end() ? Result() : it->second; };
+      const double pipeline = get("all_whole_pipeline_spatial_order").ns_per_triangle, tool = get("all_tool_end_to_end").ns_per_triangle,
+                   ours = get("0_read_and_repair").ns_per_triangle, cgal = get("0_read_and_repair_cgal").ns_per_triangle;
+      if(!(pipeline > 0) || !(ours > 0)) continue;
+      char end_to_end[64] = "-";
+      if(tool > 0) std::snprintf(end_to_end, sizeof end_to_end, "%.2f (%.2fx)", tool * 1e-3, tool / pipeline);
+      std::printf("| %s | %.2f | %s | %.2f | %.2f (%.1fx) |\n", part.first.c_str(), pipeline * 1e-3, end_to_end, ours * 1e-3,
+                  cgal * 1e-3, cgal / ours);
+    }
   }
 };
 
@@ -349,6 +390,22 @@ int main(int argc, char** argv)
       PL::sort_polygon_soup_spatially(q.work_points, q.work_triangles);
       benchmark::DoNotOptimize(q.work_triangles.data());
     }, false, [](Part& q) { q.work_points = q.soup_points; q.work_triangles = q.soup_triangles; });
+    register_stage("0_read_and_repair", p, [](Part& q) {
+      const tool::Input_mesh in = tool::read_input(q.path);
+      benchmark::DoNotOptimize(in.mesh.number_of_faces());
+    }, false);
+    register_stage("0_read_and_repair_cgal", p, [](Part& q) {
+      const Mesh m = read_and_repair_with_cgal(q.path);
+      benchmark::DoNotOptimize(m.number_of_faces());
+    }, false);
+#ifdef SMPL_TOOL_PATH
+    register_stage("all_tool_end_to_end", p, [](Part& q) {
+      const std::string out = (std::filesystem::temp_directory_path() / "pipeline_benchmark_tool_output.ply").string();
+      const std::string command = std::string("\"") + SMPL_TOOL_PATH + "\" \"" + q.path + "\" -o \"" + out + "\" --quiet > /dev/null";
+      if(std::system(command.c_str()) != 0) std::cerr << "the tool failed: " << command << "\n";
+      std::filesystem::remove(out);
+    }, false);
+#endif
     register_stage("1-4_compute_feature_graph", p, [](Part& q) {
       std::vector<std::size_t> r(q.mesh.number_of_faces());
       auto g = PL::compute_feature_graph(q.mesh, rmap(r, q.mesh));
