@@ -14,12 +14,13 @@
 #ifndef SMPL_TOOL_LARGE_PAGE_ALLOCATION_H
 #define SMPL_TOOL_LARGE_PAGE_ALLOCATION_H
 
+#include <cstdlib> // defines __GLIBC__ where it is glibc
+
 #if defined(__linux__) && defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(SMPL_NO_LARGE_PAGES)
 
 #include <sys/mman.h>
 
 #include <cstdint>
-#include <cstdlib>
 #include <mutex>
 #include <new>
 
