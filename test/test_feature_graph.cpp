@@ -8,6 +8,8 @@
 
 #include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
+#include <CGAL/Surface_mesh_patch_layout/region_growing.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/generators.h>
@@ -513,4 +515,43 @@ TEST(FeatureGraph, PartitionMustCoverEveryFace)
   region[3] = PL::no_region;
   EXPECT_THROW(PL::extract_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m))),
                PL::Invalid_input);
+}
+
+// Thresholds outside their ranges are refused with a message that names the parameter,
+// by every function that reads them; values inside are taken.
+TEST(FeatureGraph, RefusesRegionParametersOutsideTheirRanges)
+{
+  namespace NP = CGAL::parameters;
+  const cad::Part p = cad::load("small_box");
+  std::vector<std::size_t> region(p.mesh.number_of_faces());
+  auto rm = boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh));
+  auto message = [](auto&& call) -> std::string {
+    try { call(); }
+    catch(const PL::Invalid_input& e) { return e.what(); }
+    return "";
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for(const double tau : {-1., 0., 1e9, nan})
+  {
+    EXPECT_NE(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::flatness_threshold(tau)); }).find("flatness_threshold"),
+              std::string::npos) << tau;
+    EXPECT_NE(message([&] { PL::detect_initial_regions(p.mesh, rm, NP::flatness_threshold(tau)); }).find("flatness_threshold"),
+              std::string::npos) << tau;
+  }
+  for(const double t : {-1., 1e9, nan})
+  {
+    EXPECT_NE(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::stability_threshold(t)); }).find("stability_threshold"),
+              std::string::npos) << t;
+    EXPECT_NE(message([&] { PL::grow_regions(p.mesh, rm, NP::stability_threshold(t)); }).find("stability_threshold"),
+              std::string::npos) << t;
+  }
+  EXPECT_NE(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::minimum_region_area(-1.)); }).find("minimum_region_area"),
+            std::string::npos);
+  EXPECT_NE(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::ball_radius(1e9)); }).find("ball_radius"),
+            std::string::npos);
+  // inside the ranges: a threshold a user would pick by hand (0.3 / r for the fillets of
+  // radius 0.4), no instability, no minimum area
+  EXPECT_EQ(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::flatness_threshold(0.75)); }), "");
+  EXPECT_EQ(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::stability_threshold(0.)); }), "");
+  EXPECT_EQ(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::minimum_region_area(0.)); }), "");
 }

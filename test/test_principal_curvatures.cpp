@@ -331,5 +331,8 @@ TEST(PrincipalCurvatures, BadInputThrows)
   auto c3 = ok.add_property_map<vertex_descriptor, Curvatures>("v:c").first;
   EXPECT_THROW(PL::estimate_vertex_principal_curvatures(ok, c3, CGAL::parameters::ball_radius(0.)), E);
   EXPECT_THROW(PL::estimate_vertex_principal_curvatures(ok, c3, CGAL::parameters::ball_radius(-1.)), E);
+  // (r / h)^2 diffusion steps: a radius of a billion edge lengths would never end
+  EXPECT_THROW(PL::estimate_vertex_principal_curvatures(ok, c3, CGAL::parameters::ball_radius(1e9)), E);
+  EXPECT_THROW(PL::estimate_vertex_principal_curvatures(ok, c3, CGAL::parameters::ball_radius(std::nan(""))), E);
   EXPECT_NO_THROW(PL::estimate_vertex_principal_curvatures(ok, c3));
 }

@@ -60,6 +60,23 @@ struct Cut_result
   std::size_t cells = 0;
 };
 
+// A mesh with its feature graph and patch layout (default parameters), not yet cut.
+struct Mesh_with_layout
+{
+  Mesh mesh;
+  PL::Feature_graph<Mesh> graph;
+  PL::Patch_layout<Mesh> layout;
+};
+
+Mesh_with_layout mesh_with_layout(const Mesh& input)
+{
+  Mesh_with_layout r{input, {}, {}};
+  std::vector<std::size_t> region(input.number_of_faces());
+  r.graph = PL::compute_feature_graph(r.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, r.mesh)));
+  r.layout = PL::compute_patch_layout(r.mesh, r.graph);
+  return r;
+}
+
 Cut_result cut(const Mesh& input)
 {
   Cut_result r;
@@ -150,6 +167,63 @@ TEST(SplitAlongPatchLayout, NewVerticesLieOnTheCurves)
     worst = std::max(worst, d);
   }
   EXPECT_LT(worst, 0.2 * h);
+}
+
+// The cut through a vertex point map other than the mesh's points: the curves are placed
+// by the map (the mesh's own points are all at the origin), the new vertices get their
+// points through it, and the cells are those of the cut of the mesh with its points.
+TEST(SplitAlongPatchLayout, UsesTheVertexPointMapItIsGiven)
+{
+  const Mesh_with_layout in = mesh_with_layout(cad::load("small_box").mesh);
+  const auto& g = in.graph;
+  const auto& layout = in.layout;
+
+  Mesh by_points = in.mesh;
+  auto patch = by_points.add_property_map<face_descriptor, std::size_t>("f:patch").first;
+  auto type = by_points.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
+  auto source = by_points.add_property_map<face_descriptor, std::size_t>("f:source").first;
+  ASSERT_EQ(PL::split_along_patch_layout(by_points, g, layout, patch, type, source), 0u);
+
+  Mesh by_map = in.mesh;
+  auto moved = by_map.add_property_map<Mesh::Vertex_index, K::Point_3>("v:moved").first;
+  for(auto v : by_map.vertices())
+  {
+    moved[v] = by_map.point(v);
+    by_map.point(v) = CGAL::ORIGIN;
+  }
+  auto patch2 = by_map.add_property_map<face_descriptor, std::size_t>("f:patch").first;
+  auto type2 = by_map.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
+  auto source2 = by_map.add_property_map<face_descriptor, std::size_t>("f:source").first;
+  ASSERT_EQ(PL::split_along_patch_layout(by_map, g, layout, patch2, type2, source2, CGAL::parameters::vertex_point_map(moved)), 0u);
+
+  ASSERT_EQ(by_map.number_of_faces(), by_points.number_of_faces());
+  ASSERT_EQ(by_map.number_of_vertices(), by_points.number_of_vertices());
+  std::size_t different_points = 0, different_cells = 0;
+  for(auto v : by_map.vertices())
+    if(CGAL::squared_distance(moved[v], by_points.point(v)) > 1e-20) ++different_points;
+  for(auto f : by_map.faces())
+    if(patch2[f] != patch[f] || type2[f] != type[f] || source2[f] != source[f]) ++different_cells;
+  EXPECT_EQ(different_points, 0u);
+  EXPECT_EQ(different_cells, 0u);
+}
+
+TEST(SplitAlongPatchLayout, RefusesASnappingToleranceOutsideItsRange)
+{
+  const Mesh_with_layout in = mesh_with_layout(cad::load("small_box").mesh);
+  for(const double tolerance : {-0.1, 0.5, 2.0, std::numeric_limits<double>::quiet_NaN()})
+  {
+    Mesh m = in.mesh;
+    const auto& g = in.graph;
+    const auto& layout = in.layout;
+    auto patch = m.add_property_map<face_descriptor, std::size_t>("f:patch").first;
+    auto type = m.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
+    auto source = m.add_property_map<face_descriptor, std::size_t>("f:source").first;
+    const std::size_t faces_before = m.number_of_faces();
+    EXPECT_THROW(PL::split_along_patch_layout(m, g, layout, patch, type, source,
+                                              CGAL::parameters::snapping_tolerance(tolerance)),
+                 PL::Invalid_input) << tolerance;
+    EXPECT_EQ(m.number_of_faces(), faces_before) << "the mesh is left as it was";
+  }
 }
 
 // Parts whose every B-rep surface must be matched: boxes with sphere corners, L-bracket

@@ -152,32 +152,41 @@ of the curvature there is, and the flatness threshold can split a plane.
     \cgalParamDefault{20}
   \cgalParamNEnd
   \cgalParamNBegin{edge_is_feature_map}
-    \cgalParamDescription{the creases, given instead of detected: a property map from edges to `bool`}
+    \cgalParamDescription{the creases, given instead of detected}
+    \cgalParamType{a model of `ReadablePropertyMap` from edges to `bool`}
     \cgalParamDefault{those of `detect_creases()` at `sharpness_angle`}
   \cgalParamNEnd
   \cgalParamNBegin{face_curvature_map}
     \cgalParamDescription{the face curvatures (with creases, they should not cross them: see
       `estimate_face_principal_curvatures()`)}
+    \cgalParamType{a model of `ReadablePropertyMap` from faces to `Principal_curvatures<GT>`}
     \cgalParamDefault{computed with `estimate_face_principal_curvatures()` on the mesh cut along the creases}
   \cgalParamNEnd
   \cgalParamNBegin{flatness_threshold}
-    \cgalParamDescription{`tau`, see `detect_initial_regions()`}
+    \cgalParamDescription{`tau`: faces with `|k_max| < tau` are flat and seed the regions (see `detect_initial_regions()`)}
+    \cgalParamType{`double`, in (0, 10 / h] (`h` the mean edge length)}
     \cgalParamDefault{`default_flatness_threshold()`}
   \cgalParamNEnd
   \cgalParamNBegin{stability_threshold}
-    \cgalParamDescription{`t`, see `grow_regions()`}
-    \cgalParamDefault{half the typical curvature of the free faces}
+    \cgalParamDescription{`t`: free faces with `|k_max - k_min| < t` are unstable, node blends (see `grow_regions()`)}
+    \cgalParamType{`double`, in [0, 10 / h]}
+    \cgalParamDefault{half the area-weighted median `|k_max|` of the free faces}
   \cgalParamNEnd
   \cgalParamNBegin{minimum_region_area}
-    \cgalParamDescription{see `detect_initial_regions()`}
+    \cgalParamDescription{flat components of smaller area are noise and seed no region}
+    \cgalParamType{`double`, at least 0}
+    \cgalParamDefault{25 h^2 (about 60 triangles)}
   \cgalParamNEnd
   \cgalParamNBegin{detect_curved_walls}
-    \cgalParamDescription{see `detect_initial_regions()`}
+    \cgalParamDescription{whether cylinders that turn all the way round are initial regions (see `detect_initial_regions()`)}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \throws Invalid_input for a mesh that is empty, not triangulated or has non-finite coordinates, and for
-`sharpness_angle` outside (0, 180]
+a parameter outside its range (`sharpness_angle`, `flatness_threshold`, `stability_threshold`,
+`minimum_region_area`, `ball_radius`); the message names it and its range
 */
 template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
 Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRegionMap region,
@@ -190,6 +199,8 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
   internal::check_input_mesh(tm, vpm, "compute_feature_graph");
+  if constexpr(internal::has_region_parameters<NamedParameters>())
+    internal::check_region_parameters(np, internal::mean_edge_length(tm, vpm), "compute_feature_graph");
   const std::vector<char> crease = internal::crease_flags_of(tm, vpm, np, "compute_feature_graph");
   const bool has_creases = std::find(crease.begin(), crease.end(), char(1)) != crease.end();
   internal::Flat_parts flat = has_creases ? internal::flat_parts_beside_creases(tm, vpm, fim, crease, np)

@@ -224,6 +224,7 @@ cut mesh.
   \cgalParamNEnd
   \cgalParamNBegin{concurrency_tag}
     \cgalParamDescription{shoots the rays of the offset curves in parallel with TBB; the result is the same}
+    \cgalParamType{`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`}
     \cgalParamDefault{`CGAL::Sequential_tag`}
   \cgalParamNEnd
 \cgalNamedParamsEnd

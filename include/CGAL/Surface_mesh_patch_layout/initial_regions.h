@@ -16,6 +16,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parameter_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 
@@ -239,6 +240,8 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
                       const char* where)
 {
   check_input_mesh(tm, vpm, where);
+  if constexpr(has_region_parameters<NamedParameters>())
+    check_region_parameters(np, mean_edge_length(tm, vpm), where);
   return flat_parts(tm, vpm, fim, np, face_curvatures_of<Face_k>(tm, np), Face_adjacency(tm, fim));
 }
 
@@ -322,12 +325,12 @@ medians). A partial cylinder (the half-round end of a slot) is a blend as before
   \cgalParamNEnd
   \cgalParamNBegin{flatness_threshold}
     \cgalParamDescription{`tau`: faces with `|k_max| < tau` are flat}
-    \cgalParamType{`double`}
+    \cgalParamType{`double`, in (0, 10 / h] (`h` the mean edge length: a mesh resolves no tighter bend than a radius of h / 10)}
     \cgalParamDefault{`default_flatness_threshold(tm, np)`}
   \cgalParamNEnd
   \cgalParamNBegin{minimum_region_area}
     \cgalParamDescription{flat components of smaller area are noise and form no region}
-    \cgalParamType{`double`}
+    \cgalParamType{`double`, at least 0}
     \cgalParamDefault{25 times the squared mean edge length (about 60 triangles)}
   \cgalParamNEnd
   \cgalParamNBegin{detect_curved_walls}
@@ -342,7 +345,8 @@ medians). A partial cylinder (the half-round end of a slot) is a blend as before
 \cgalNamedParamsEnd
 
 \returns the number `n` of initial regions
-\throws Invalid_input for a mesh that is empty, not triangulated or has non-finite coordinates
+\throws Invalid_input for a mesh that is empty, not triangulated or has non-finite coordinates,
+and for `flatness_threshold` or `minimum_region_area` outside its range (the message says which)
 */
 template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
 std::size_t detect_initial_regions(const TriangleMesh& tm, FaceRegionMap initial_region,

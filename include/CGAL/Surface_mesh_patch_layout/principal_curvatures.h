@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/normal_cycle_diffusion.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parameter_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
@@ -124,8 +125,7 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
   const bool adapt_to_noise = parameters::is_default_parameter<NamedParameters, internal_np::ball_radius_t>::value;
   const double h = mean_edge_length(tm, vpm);
   const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius), 2. * h); // default_curvature_ball_radius()
-  if(!(radius > 0) || !std::isfinite(radius))
-    throw Invalid_input(std::string(where) + ": ball_radius must be positive and finite");
+  check_range(where, "ball_radius", radius, 0, largest_ball_radius(h), false, "50 times the mean edge length");
 
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   Normal_cycle_diffusion<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>> diffusion(tm, vpm, vim);
@@ -210,17 +210,20 @@ class Single_precision_curvature_map
 public:
   typedef typename boost::property_traits<IndexMap>::key_type key_type; ///< a face or vertex descriptor
   typedef Principal_curvatures<GeomTraits> value_type;                  ///< read and written as this
-  typedef value_type reference;
-  typedef boost::read_write_property_map_tag category;
+  typedef value_type reference;                                         ///< `get()` returns a value
+  typedef boost::read_write_property_map_tag category;                  ///< readable and writable
 
+  /// a map of no key, holding no memory (assigning it to a map frees that map's storage if no copy shares it)
   Single_precision_curvature_map() = default;
   /// a map of `n` keys (zero curvatures), indexed by `index`
   Single_precision_curvature_map(std::size_t n, IndexMap index)
     : m_frames(std::make_shared<std::vector<internal::Stored_frame>>(n)), m_index(index)
   {}
 
+  /// the curvatures of `k`, in the precision of `GeomTraits::FT`
   friend value_type get(const Single_precision_curvature_map& m, key_type k)
   { return internal::to_principal_curvatures<GeomTraits>((*m.m_frames)[get(m.m_index, k)].frame()); }
+  /// stores `c` as the curvatures of `k`, rounded to single precision
   friend void put(const Single_precision_curvature_map& m, key_type k, const value_type& c)
   { (*m.m_frames)[get(m.m_index, k)] = internal::to_principal_frame(c); }
 
@@ -307,7 +310,7 @@ it costs `O(n)` passes over the edges, far less than gathering a ball per vertex
     \cgalParamDescription{radius of the neighbourhood over which the tensor is integrated.
       Larger neighbourhoods average out noise but blur narrow features; one edge length
       suits clean meshes, three to five times that noisy scans.}
-    \cgalParamType{`double`, positive}
+    \cgalParamType{`double`, in (0, 50 h] (`h` the mean edge length)}
     \cgalParamDefault{the mean edge length on a clean mesh, where the faces' `|k_max|`
       at that radius splits into a flat and a curved class more than 50 times apart (on
       the tessellation of a CAD model they are hundreds of times apart): the finest
@@ -328,7 +331,7 @@ it costs `O(n)` passes over the edges, far less than gathering a ball per vertex
 \returns the radius used (`ball_radius` if given)
 
 \throws Invalid_input if `tm` has no face, is not a triangle mesh, has a non-finite
-        coordinate, or if `ball_radius` is not positive.
+        coordinate, or if `ball_radius` is outside (0, 50 h].
 */
 template <class TriangleMesh, class VertexCurvatureMap,
           class NamedParameters = parameters::Default_named_parameters>

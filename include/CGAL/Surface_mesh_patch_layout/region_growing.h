@@ -24,16 +24,15 @@
 namespace CGAL {
 namespace Surface_mesh_patch_layout {
 
-/// \ingroup PkgSurfaceMeshPatchLayoutRef
-/// What a face is to the region growing (paper §3.3).
+namespace internal {
+
+// What a face is to the region growing (paper §3.3).
 enum class Face_kind : unsigned char
 {
-  INITIAL,  ///< in an initial region I_i
-  STABLE,   ///< free, with `|k_max - k_min| >= t` or `|k_max| < t`: fillets and tangency zones
-  UNSTABLE  ///< free, with `|k_max - k_min| < t <= |k_max|`: nearly umbilic (spherical node blends)
+  INITIAL,  // in an initial region I_i
+  STABLE,   // free, with |k_max - k_min| >= t or |k_max| < t: fillets and tangency zones
+  UNSTABLE  // free, with |k_max - k_min| < t <= |k_max|: nearly umbilic (spherical node blends)
 };
-
-namespace internal {
 
 // The stability threshold: half the typical curvature of the free faces (their
 // area-weighted median |k_max|). On a fillet |k_max - k_min| is about its curvature,
@@ -218,13 +217,15 @@ initial faces; their ids follow those of the initial regions.
     \cgalParamDescription{`t`: free faces with `|k_max - k_min| < t` are unstable. It must lie
       between the anisotropy of the node blends (about 0 on spheres) and that of the
       fillets (about their curvature `1/r`).}
-    \cgalParamType{`double`}
+    \cgalParamType{`double`, in [0, 10 / h] (`h` the mean edge length)}
     \cgalParamDefault{half the area-weighted median of `|k_max|` over the free faces,
       i.e. half the typical blend curvature; independent of the scale of the part}
   \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \returns the number of regions
+\throws Invalid_input for a mesh that is empty, not triangulated or has non-finite coordinates,
+and for `stability_threshold` outside its range
 */
 template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
 std::size_t grow_regions(const TriangleMesh& tm, FaceRegionMap region,
@@ -233,6 +234,8 @@ std::size_t grow_regions(const TriangleMesh& tm, FaceRegionMap region,
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                                 get_const_property_map(CGAL::vertex_point, tm));
   internal::check_input_mesh(tm, vpm, "grow_regions");
+  if constexpr(internal::has_region_parameters<NamedParameters>())
+    internal::check_region_parameters(np, internal::mean_edge_length(tm, vpm), "grow_regions");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const std::vector<internal::Face_k> curv = internal::face_curvatures_of<internal::Face_k>(tm, np);
   std::vector<std::size_t> label(num_faces(tm));

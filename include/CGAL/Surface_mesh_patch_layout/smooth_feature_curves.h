@@ -503,6 +503,7 @@ are left as they are: they are the mesh border.
   \cgalParamNEnd
   \cgalParamNBegin{concurrency_tag}
     \cgalParamDescription{smooths the curves in parallel with TBB; the result is the same}
+    \cgalParamType{`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`}
     \cgalParamDefault{`CGAL::Sequential_tag`}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map, geom_traits, face_index_map}

@@ -42,7 +42,7 @@ Inserts every curve of `layout` into `tm`, so that every cell becomes an exact s
 faces, and labels the faces.
 
 Each curve is followed across the faces of the mesh; where it crosses an edge, the edge
-is split there (a crossing closer than `snap` times the edge length to a vertex of the
+is split there (a crossing closer than `snapping_tolerance` times the edge length to a vertex of the
 edge, or to another crossing on it, uses that vertex or that crossing instead, so that no
 sliver triangles appear); the face between two consecutive crossings is split between
 them, and the pieces are triangulated. A curve vertex inside a face is replaced by the
@@ -71,14 +71,31 @@ neighbouring cell they share most edges with.
 \param face_type receives the type of that cell
 \param source_face receives, for every face of the cut mesh, the index (in face order of
        the input) of the input face it lies in
-\param snap the snapping tolerance, as a fraction of the edge length (default 0.1)
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{snapping_tolerance}
+    \cgalParamDescription{a crossing of a curve with an edge closer than this fraction of the
+      edge's length to one of its vertices, or to another crossing on the edge, is moved there}
+    \cgalParamType{`double`, in [0, 0.5)}
+    \cgalParamDefault{0.1}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{the points of the vertices; the new vertices get theirs through it}
+    \cgalParamType{a model of `ReadWritePropertyMap` from vertices to the mesh's point type}
+    \cgalParamDefault{`get(CGAL::vertex_point, tm)`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
 
 \returns the number of curve pieces that could not be inserted (0 on a valid layout)
+\throws Invalid_input for `snapping_tolerance` outside [0, 0.5)
 */
-template <class TriangleMesh, class FT, class FacePatchMap, class FaceTypeMap, class FaceSourceMap>
+template <class TriangleMesh, class FT, class FacePatchMap, class FaceTypeMap, class FaceSourceMap,
+          class NamedParameters = parameters::Default_named_parameters>
 std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
                                      const Patch_layout<TriangleMesh, FT>& layout, FacePatchMap face_patch,
-                                     FaceTypeMap face_type, FaceSourceMap source_face, double snap = 0.1)
+                                     FaceTypeMap face_type, FaceSourceMap source_face,
+                                     const NamedParameters& np = parameters::default_values())
 {
   using namespace internal;
   typedef boost::graph_traits<TriangleMesh> GT;
@@ -90,7 +107,11 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   typedef typename Layout::Face_location Face_location;
   const std::size_t none = Layout::none;
 
-  auto vpm = get(CGAL::vertex_point, tm);
+  auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                         get_property_map(CGAL::vertex_point, tm));
+  const double snap = parameters::choose_parameter(parameters::get_parameter(np, internal_np::snapping_tolerance), 0.1);
+  if(!(snap >= 0 && snap < 0.5))
+    throw Invalid_input("split_along_patch_layout: snapping_tolerance must be in [0, 0.5), not " + std::to_string(snap));
   typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
   auto P = [&](vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
 
@@ -103,7 +124,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
     std::uint32_t i = 0;
     for(face_descriptor f : faces(tm)) put(origin_map, f, i++);
   }
-  const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, CGAL::parameters::default_values());
+  const std::vector<std::pair<std::size_t, std::size_t>> sides = curve_sides(tm, graph, layout, parameters::vertex_point_map(vpm));
 
   // a crossing: a vertex, or a point on an edge (halfedge h, at parameter t from source(h));
   // the points on edges become new vertices, the `slot`-th of them
