@@ -25,6 +25,7 @@ option(SMPL_BUILD_BENCHMARKS "Build the Google Benchmark harness (needs benchmar
 option(SMPL_WITH_TBB         "Use TBB for CGAL::Parallel_tag when it is found" ON)
 option(SMPL_SANITIZE         "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SMPL_FUZZ             "Build the libFuzzer target fuzz/fuzz_pipeline (needs clang)" OFF)
+option(SMPL_WERROR           "Build the examples and the tool, which instantiate the package's headers, with -Werror" OFF)
 
 find_package(CGAL 5.5 REQUIRED)
 message(STATUS "Surface_mesh_patch_layout: CGAL ${CGAL_VERSION}")

@@ -13,7 +13,10 @@ mode="${1:-demo}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${SMPL_BUILD_DIR:-$root/build}"
 
-packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-dev libtbb-dev libgtest-dev libbenchmark-dev)
+# the build and the tests; the manual (doxygen, MathJax); the tool's HTML report (three.js)
+# and its test in a headless browser (chromium)
+packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-dev libtbb-dev libgtest-dev libbenchmark-dev
+          doxygen libjs-mathjax libjs-three chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -27,7 +30,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs="$(nproc 2>/dev/null || echo 2)"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release > "$build.configure.log" 2>&1 \
+# -Werror on the examples and the tool: a warning in the package's headers fails the build
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSMPL_WERROR=ON > "$build.configure.log" 2>&1 \
   || { cat "$build.configure.log"; exit 1; }
 
 case "$mode" in

@@ -26,6 +26,15 @@ if(SMPL_BUILD_EXAMPLES)
   add_test(NAME tool_runs_on_shipped_part
            COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:patch_layout> -DDATA=${PROJECT_SOURCE_DIR}/data
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tool_work -P ${CMAKE_CURRENT_SOURCE_DIR}/tool_tests.cmake)
+  # its HTML report in a real headless browser (the tool has --html when three.js was found)
+  find_program(SMPL_CHROMIUM NAMES chromium chromium-browser)
+  if(SMPL_CHROMIUM AND SMPL_THREE_JS AND SMPL_THREE_ORBIT_CONTROLS_JS AND NOT SMPL_SANITIZE)
+    add_test(NAME tool_html_report_in_a_browser
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:patch_layout> -DCHROMIUM=${SMPL_CHROMIUM}
+                     -DDATA=${PROJECT_SOURCE_DIR}/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/html_work
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/html_report_test.cmake)
+    set_tests_properties(tool_html_report_in_a_browser PROPERTIES TIMEOUT 300)
+  endif()
 endif()
 # the examples (not built with SMPL_SANITIZE, see examples/CMakeLists.txt)
 if(SMPL_BUILD_EXAMPLES AND NOT SMPL_SANITIZE)
@@ -37,6 +46,12 @@ if(SMPL_BUILD_EXAMPLES AND NOT SMPL_SANITIZE)
   # the short examples, on demo_box (B-rep: 6 planes, 12 fillets, 8 corners; fillet radius 0.3)
   add_test(NAME example_curvatures_only COMMAND curvatures_only ${PROJECT_SOURCE_DIR}/data/demo_box.off)
   set_tests_properties(example_curvatures_only PROPERTIES PASS_REGULAR_EXPRESSION "largest \\|k_max\\| of a face: [2-4]\\.")
+  # without an argument, from any directory: the package's demo part
+  add_test(NAME example_curvatures_only_without_argument COMMAND curvatures_only WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example_curvatures_only_without_argument PROPERTIES PASS_REGULAR_EXPRESSION "largest \\|k_max\\| of a face: [2-4]\\.")
+  add_test(NAME example_whole_pipeline COMMAND whole_pipeline WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example_whole_pipeline PROPERTIES PASS_REGULAR_EXPRESSION
+    "6 regions, 12 edges \\(0 creases\\), 8 nodes.*6 face patches, 12 fillets, 8 node patches.*area: face patches [0-9.]+, fillets [0-9.]+, node patches")
   add_test(NAME example_feature_graph_only COMMAND feature_graph_only ${PROJECT_SOURCE_DIR}/data/demo_box.off)
   set_tests_properties(example_feature_graph_only PROPERTIES PASS_REGULAR_EXPRESSION "^6 regions, 12 feature edges, 8 nodes")
   add_test(NAME example_layout_from_user_graph COMMAND layout_from_user_graph ${PROJECT_SOURCE_DIR}/data/demo_box.off)
@@ -55,4 +70,11 @@ if(NOT SMPL_SANITIZE)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
     set_tests_properties(consumer_${mode} PROPERTIES PASS_REGULAR_EXPRESSION "6 regions, 12 feature edges, 8 nodes" TIMEOUT 900)
   endforeach()
+endif()
+
+# The manual: doxygen without a warning, MathJax in the manual's own folder (offline).
+find_program(SMPL_DOXYGEN doxygen)
+if(SMPL_DOXYGEN AND NOT SMPL_SANITIZE AND EXISTS /usr/share/javascript/mathjax/MathJax.js)
+  add_test(NAME manual_builds_without_warnings
+           COMMAND bash ${PROJECT_SOURCE_DIR}/doc/make_manual.sh ${CMAKE_CURRENT_BINARY_DIR}/manual)
 endif()

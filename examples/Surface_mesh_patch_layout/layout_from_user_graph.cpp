@@ -17,13 +17,18 @@
 #include <iostream>
 #include <string>
 
+// without an argument: the demo part of the package (its path set by the build)
+#ifndef SMPL_EXAMPLE_MESH
+#define SMPL_EXAMPLE_MESH "data/demo_box.off"
+#endif
+
 namespace PL = CGAL::Surface_mesh_patch_layout;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 
 int main(int argc, char** argv)
 {
-  const std::string path = argc > 1 ? argv[1] : "data/demo_box.off";
+  const std::string path = argc > 1 ? argv[1] : SMPL_EXAMPLE_MESH;
   Mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(path, mesh))
   {

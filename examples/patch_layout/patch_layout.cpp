@@ -4,6 +4,7 @@
 // patch_layout: the command-line tool that runs the package's pipeline on a mesh file.
 // Each stage is a function below; main() reads, runs the stages, writes the outputs.
 
+#include "html_report.h"
 #include "json_writer.h"
 #include "large_page_allocation.h"
 #include "read_input.h"
@@ -32,7 +33,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -63,9 +66,11 @@ bool same_file(const std::string& a, const std::string& b)
 // Refuses an output path that would overwrite the input.
 void check_outputs(const Tool_options& o)
 {
-  for(const std::string* out : {&o.output_ply, &o.report_json, &o.curvature_ply, &o.curves_txt})
+  for(const std::string* out : {&o.output_ply, &o.report_json, &o.curvature_ply, &o.curves_txt, &o.html})
     if(!out->empty() && same_file(*out, o.input))
       throw Usage_error("output '" + *out + "' would overwrite the input");
+  if(!o.html.empty() && !tool::html_report_available())
+    throw Usage_error("--html: this build has no three.js (install Debian's libjs-three and build again)");
 }
 
 // The mesh the pipeline runs on: the input, or its refinement if it is a coarse
@@ -375,7 +380,7 @@ void write_feature_graph(Json_writer& j, const Feature_graph& g)
   std::size_t border_edges = 0;
   for(const auto& e : g.edges) border_edges += e.is_border();
   j.key("feature_graph").begin_object();
-  j.field("faces", (unsigned long)g.regions.size());
+  j.field("regions", (unsigned long)g.regions.size());
   j.field("edges", (unsigned long)g.number_of_feature_edges());
   j.field("nodes", (unsigned long)g.nodes.size());
   j.field("border_edges", (unsigned long)border_edges);
@@ -473,12 +478,103 @@ struct Mesh_size
   explicit Mesh_size(const Mesh& m) : vertices(m.number_of_vertices()), faces(m.number_of_faces()) {}
 };
 
+// The median of |k_max| over `faces` (0 if none).
+double median_abs_k_max(std::vector<face_descriptor> faces, const Face_curvature_map& k)
+{
+  if(faces.empty()) return 0;
+  std::vector<double> a;
+  a.reserve(faces.size());
+  for(face_descriptor f : faces) a.push_back(std::abs(get(k, f).k_max));
+  std::nth_element(a.begin(), a.begin() + std::ptrdiff_t(a.size() / 2), a.end());
+  return a[a.size() / 2];
+}
+
+// The radius of every cell that has one, for the HTML report (NaN: none): of a fillet,
+// 1 / the median |k_max| of the faces along its feature edge (the middle of the blend);
+// of a face patch whose flat part is curved more than the flatness threshold (a curved
+// wall, a cylinder), 1 / the median |k_max| of that part.
+std::vector<double> cell_radii(const Mesh& mesh, const Feature_graph& g, const Layout& layout, const Face_curvature_map& k)
+{
+  std::vector<double> radius(layout.cells.size(), std::numeric_limits<double>::quiet_NaN());
+  for(std::size_t c = 0; c < layout.cells.size(); ++c)
+  {
+    const auto& cell = layout.cells[c];
+    if(cell.type == PL::Cell_type::FILLET && cell.source < g.edges.size() && !g.edges[cell.source].crease)
+    {
+      std::vector<face_descriptor> along;
+      for(auto h : g.edges[cell.source].halfedges)
+        for(auto side : {h, mesh.opposite(h)})
+          if(!mesh.is_border(side)) along.push_back(mesh.face(side));
+      const double m = median_abs_k_max(along, k);
+      if(m > 0) radius[c] = 1 / m;
+    }
+    else if(cell.type == PL::Cell_type::FACE_PATCH && cell.source < g.regions.size())
+    {
+      const double m = median_abs_k_max(g.regions[cell.source].initial_faces, k);
+      if(m >= g.flatness_threshold && m > 0) radius[c] = 1 / m;
+    }
+  }
+  return radius;
+}
+
+// The tables of the HTML report: what the summary and the report's counts say.
+std::vector<tool::Html_table> html_tables(const Tool_options& o, const tool::Repairs& r, const Mesh_size& input, bool refined,
+                                          const Mesh_size& pipeline, double ball_radius, const Feature_graph& g,
+                                          const Layout& layout, const Result_mesh& result,
+                                          const std::vector<std::string>& warnings, const Stage_timer& timer)
+{
+  auto n = [](std::size_t x) { return std::to_string(x); };
+  auto x = [](double v) { std::ostringstream s; s.precision(4); s << v; return s.str(); };
+  std::vector<tool::Html_table> t;
+  t.push_back({"Input", {{"file", o.input}, {"vertices", n(input.vertices)}, {"faces", n(input.faces)},
+                         {"refined (a coarse tessellation)", refined ? "yes: " + n(pipeline.faces) + " faces" : "no"},
+                         {"duplicate points merged", n(r.merged_duplicate_points)},
+                         {"duplicate triangles merged", n(r.merged_duplicate_polygons)},
+                         {"non-manifold edges split", n(r.split_non_manifold_edges)},
+                         {"zero-area faces removed", n(r.removed_zero_area_faces)}}});
+  t.push_back({"Feature graph", {{"regions", n(g.regions.size())}, {"edges", n(g.number_of_feature_edges())},
+                                 {"creases", n(g.number_of_creases())}, {"nodes", n(g.nodes.size())},
+                                 {"corners", n(g.number_of_corners())}}});
+  t.push_back({"Patch layout", {{"face patches", n(layout.number_of_cells(PL::Cell_type::FACE_PATCH))},
+                                {"fillets", n(layout.number_of_cells(PL::Cell_type::FILLET))},
+                                {"node patches", n(layout.number_of_cells(PL::Cell_type::NODE_PATCH))},
+                                {"curve pieces not inserted", n(result.not_inserted)},
+                                {"output faces", n(result.mesh.number_of_faces())}}});
+  std::vector<std::pair<std::string, std::string>> warned;
+  for(const std::string& w : warnings) warned.push_back({"warning", w});
+  if(!warned.empty()) t.push_back({"Warnings", warned});
+  t.push_back({"Parameters", {{"curvature ball radius", x(ball_radius)}, {"flatness threshold (tau)", x(g.flatness_threshold)},
+                              {"stability threshold (t)", x(g.stability_threshold)},
+                              {"sharpness angle (degrees)", x(o.sharpness_angle)}}});
+  tool::Html_table times{"Time (s)", {}};
+  for(const auto& st : timer.stages()) times.rows.push_back({st.first, x(st.second)});
+  times.rows.push_back({"total (before this page)", x(timer.total())});
+  t.push_back(times);
+  return t;
+}
+
+// What the user should look at before trusting the result: a layout of one region (no
+// face was told apart from another: a flatness threshold above every curvature of the
+// part, or a part without curvature or creases), curve pieces the cut could not insert
+// (their cells there are not bounded by their curves).
+std::vector<std::string> result_warnings(const Feature_graph& g, const Result_mesh& result)
+{
+  std::vector<std::string> w;
+  if(g.regions.size() == 1)
+    w.push_back("the layout has one region: no face of the mesh was told apart from another (flatness threshold " +
+                std::to_string(g.flatness_threshold) + ")");
+  if(result.not_inserted > 0)
+    w.push_back(std::to_string(result.not_inserted) +
+                " curve pieces could not be inserted into the mesh: the cells beside them are not bounded by their curves");
+  return w;
+}
+
 // input: the mesh read (after its repairs); pipeline: the mesh the pipeline ran on (the
 // input or its refinement), both before the cut
 void write_report(const std::string& path, const Tool_options& o, const tool::Repairs& r, const Mesh_size& input,
                   bool refined, const Mesh_size& pipeline, double ball_radius, const Feature_graph_result& fg,
                   const std::vector<Feature_curve>& curves, const Layout& layout, const Curve_points& points,
-                  const Result_mesh& result, const Stage_timer& timer)
+                  const Result_mesh& result, const std::vector<std::string>& warnings, const Stage_timer& timer)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
@@ -522,6 +618,9 @@ void write_report(const std::string& path, const Tool_options& o, const tool::Re
   j.field("output_faces", (unsigned long)result.mesh.number_of_faces());
   j.field("curve_pieces_not_inserted", (unsigned long)result.not_inserted);
   j.end_object();
+  j.key("warnings").begin_array();
+  for(const std::string& w : warnings) j.value(w);
+  j.end_array();
   write_curves(j, fg.graph, curves, o.raw_feature_curves, layout, points);
   j.key("timings_s").begin_object();
   for(const auto& st : timer.stages()) j.field(st.first, st.second);
@@ -549,6 +648,7 @@ int run(const Tool_options& o)
   const Layout layout = timer.run("patch_layout", [&] { return compute_layout(mesh, curv, fg, curves); });
   // what is needed of the uncut mesh, then its memory to the cut
   const Curve_points points = curve_points(mesh, fg.graph, curves, layout);
+  const std::vector<double> radius = o.html.empty() ? std::vector<double>() : cell_radii(mesh, fg.graph, layout, curv.face);
   if(!o.curvature_ply.empty()) timer.run("write", [&] { write_curvature_ply(o.curvature_ply, mesh, curv); });
   curv.release_arrays();
   const Result_mesh result = timer.run(o.no_cut ? "labelling" : "cutting", [&] { return make_result_mesh(input, refinement, fg, layout, !o.no_cut); });
@@ -557,11 +657,20 @@ int run(const Tool_options& o)
     write_ply(o.output_ply, result.mesh);
     if(!o.curves_txt.empty()) write_curves_txt(o.curves_txt, points);
   });
+  const std::vector<std::string> warnings = result_warnings(fg.graph, result);
+  if(!o.html.empty())
+    timer.run("write", [&] {
+      tool::write_html_report(o.html, o.input, result.mesh, tool::summarize_cells(result.mesh, radius),
+                              html_tables(o, input.repairs, input_size, refinement.refined, pipeline_size, curv.ball_radius,
+                                          fg.graph, layout, result, warnings, timer));
+    });
   // the report last, with the time of everything before it
   if(!o.report_json.empty())
     write_report(o.report_json, o, input.repairs, input_size, refinement.refined, pipeline_size, curv.ball_radius, fg, curves,
-                 layout, points, result, timer);
+                 layout, points, result, warnings, timer);
+  if(o.quiet) return 0;
 
+  for(const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
   std::cout << o.input << ": " << input_size.vertices << " vertices, " << input_size.faces << " faces\n";
   if(input.repairs.any())
   {
@@ -577,7 +686,7 @@ int run(const Tool_options& o)
   if(refinement.refined)
     std::cout << (o.refine ? "refined: " : "refined (a coarse tessellation): ") << pipeline_size.vertices << " vertices, "
               << pipeline_size.faces << " faces\n";
-  std::cout << "feature graph: " << fg.graph.regions.size() << " faces, "
+  std::cout << "feature graph: " << fg.graph.regions.size() << " regions, "
             << fg.graph.number_of_feature_edges() << " edges (" << fg.graph.number_of_creases() << " creases), "
             << fg.graph.nodes.size() << " nodes (" << fg.graph.number_of_corners() << " corners)"
             << "\npatch layout: " << layout.number_of_cells(PL::Cell_type::FACE_PATCH) << " face patches, "
@@ -599,7 +708,7 @@ int main(int argc, char** argv)
   }
   catch(const Usage_error& e)
   {
-    std::cerr << "error: " << e.what() << "\n" << usage_text();
+    std::cerr << "error: " << e.what() << " (see patch_layout --help)\n";
     return 2;
   }
   catch(const Input_error& e)

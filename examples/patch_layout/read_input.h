@@ -22,7 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <iterator>
-#include <optional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -141,7 +141,8 @@ inline Input_mesh repair_polygon_soup_into_mesh(Polygon_soup&& soup, const std::
     return before_sort;
   };
   const std::vector<std::size_t> before_sort = sort_spatially();
-  std::optional<Corners_of_points> corners(std::in_place, t);
+  // on the heap: freed before the repair and the build need the memory
+  std::unique_ptr<Corners_of_points> corners = std::make_unique<Corners_of_points>(t);
   r.split_non_manifold_edges = count_non_manifold_edges(t, *corners);
   const bool repaired_topology = !is_oriented_manifold(t, *corners);
   if(repaired_topology)
@@ -159,7 +160,7 @@ inline Input_mesh repair_polygon_soup_into_mesh(Polygon_soup&& soup, const std::
     for(std::size_t k = 0; k < before_sort.size(); ++k) t.triangles[k] = in_file_order[before_sort[k]];
     std::vector<std::array<std::size_t, 3>>().swap(in_file_order);
     sort_spatially(); // the points made by the split too
-    corners.emplace(t);
+    corners = std::make_unique<Corners_of_points>(t);
     if(!is_oriented_manifold(t, *corners))
       throw Input_error("'" + path + "' cannot be made an oriented manifold surface");
   }

@@ -31,6 +31,7 @@ struct Tool_options
   std::optional<std::size_t> smoothing_steps; // --smoothing-steps
   bool raw_feature_curves = false;   // --raw-feature-curves
   std::string curves_txt;            // --curves
+  std::string html;                  // --html
   bool no_cut = false;               // --no-cut
   bool no_refine = false;            // --no-refine
   bool refine = false;               // --refine
@@ -42,7 +43,7 @@ inline const char* usage_text()
 {
   return
     "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curves CURVES.polylines.txt]\n"
-    "                    [--tau X] [--t X] [--sharpness-angle DEG] [--smoothing-steps N] [--no-cut] [--[no-]refine]\n"
+    "                    [--html REPORT.html] [--tau X] [--t X] [--sharpness-angle DEG] [--smoothing-steps N] [--no-cut] [--[no-]refine]\n"
     "                    [--quiet] [--help] [--curvature CURV.ply] [--raw-feature-curves] [--curvature-radius R]\n"
     "\n"
     "Computes the patch layout of the triangle mesh INPUT (OFF, OBJ, PLY or STL).\n"
@@ -58,8 +59,11 @@ inline const char* usage_text()
     "                          the input, each face labelled by the cell that covers most of it)\n"
     "  --refine                refine INPUT first in any case (a mesh with two or three triangles\n"
     "                          across its fillets)\n"
-    "  --quiet                 no progress lines on stderr\n"
+    "  --quiet                 print nothing but errors (no progress, warnings or summary)\n"
     "  --report REPORT.json    counts, parameters and timings as JSON\n"
+    "  --html REPORT.html      one self-contained page (no network): the cut mesh in a 3-D view\n"
+    "                          (rotate, zoom, click a cell: its type, area, radius, neighbours)\n"
+    "                          and the report's tables\n"
     "  --curvature CURV.ply    the mesh with per-vertex k_max, k_min, dmin_x, dmin_y, dmin_z\n"
     "  --tau X                 flatness threshold: faces with |k_max| < X are flat\n"
     "                          (default: derived from the curvature distribution)\n"
@@ -120,6 +124,7 @@ inline Tool_options parse_tool_options(int argc, char** argv)
     else if(a == "--smoothing-steps") o.smoothing_steps = parse_count(a, need_value(i));
     else if(a == "--raw-feature-curves") o.raw_feature_curves = true;
     else if(a == "--curves") o.curves_txt = need_value(i);
+    else if(a == "--html") o.html = need_value(i);
     else if(a == "--no-cut") o.no_cut = true;
     else if(a == "--no-refine") o.no_refine = true;
     else if(a == "--refine") o.refine = true;
