@@ -14,5 +14,7 @@ int main(int argc, char** argv){ std::string mode = argv[1]; Mesh m; std::ifstre
   if(mode == "kmax") { auto k = m.add_property_map<Mesh::Vertex_index, float>("v:k_max").first; double mx = 0; for(auto v : m.vertices()) mx = std::max(mx, double(std::abs(k[v])));
     auto c = m.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first; for(auto v : m.vertices()) c[v] = hue(std::abs(k[v]) / mx); }
   else { auto r = m.add_property_map<Mesh::Face_index, int>("f:region").first; auto c = m.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
-    for(auto f : m.faces()) { unsigned h = unsigned(r[f]) * 2654435761u; c[f] = CGAL::IO::Color(90 + (h >> 8) % 160, 90 + (h >> 16) % 160, 90 + (h >> 24) % 160); } }
+    // golden-ratio hues: consecutive regions far apart on the colour wheel, none repeated
+    for(auto f : m.faces()) { const double t = std::fmod(r[f] * 0.618033988749895, 1.0); const CGAL::IO::Color k = hue(t);
+      c[f] = CGAL::IO::Color((unsigned char)(0.55 * k.red() + 0.45 * 235), (unsigned char)(0.55 * k.green() + 0.45 * 235), (unsigned char)(0.55 * k.blue() + 0.45 * 235)); } }
   std::ofstream os(argv[3], std::ios::binary); CGAL::IO::set_binary_mode(os); CGAL::IO::write_PLY(os, m); }
