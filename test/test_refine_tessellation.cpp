@@ -28,7 +28,7 @@ const int sectors = 16; // facets that turn by 22.5 degrees
 
 // A closed cylinder as an STL export has it: the side as one strip of two triangles per
 // sector between the rims, each cap as a fan of long triangles from one rim vertex.
-Mesh exported_cylinder()
+Mesh exported_cylinder(int sectors = ::sectors)
 {
   Mesh m;
   std::vector<Mesh::Vertex_index> bottom, top;
@@ -138,4 +138,28 @@ TEST(RefineTessellation, EdgeLengthAndLimits)
   Mesh same = input;
   EXPECT_THROW(PL::refine_tessellation(same, same), PL::Invalid_input);
   EXPECT_THROW(PL::refine_tessellation(Mesh(), refined), PL::Invalid_input);
+}
+
+// A fine export (facets that turn by 2 degrees, chords of r / 29) needs no finer refinement
+// than a coarse one: the default edge is a quarter of the radius the facets stand for, not
+// the chord, and the refined mesh still lies on the cylinder.
+TEST(RefineTessellation, FineExportIsRefinedAtAQuarterOfItsRadius)
+{
+  const Mesh input = exported_cylinder(180);
+  ASSERT_TRUE(PL::is_coarse_tessellation(input));
+  Mesh refined;
+  PL::refine_tessellation(input, refined);
+  double sum = 0, worst = 0;
+  for(Mesh::Edge_index e : refined.edges())
+    sum += std::sqrt(CGAL::squared_distance(refined.point(refined.source(refined.halfedge(e))),
+                                            refined.point(refined.target(refined.halfedge(e)))));
+  const double mean_edge = sum / double(refined.number_of_edges());
+  for(Mesh::Vertex_index v : refined.vertices())
+  {
+    const K::Point_3& p = refined.point(v);
+    if(p.z() > 1e-9 && p.z() < height - 1e-9) worst = std::max(worst, std::abs(distance_to_axis(p) - radius));
+  }
+  EXPECT_GT(mean_edge, 0.15 * radius);
+  EXPECT_LT(mean_edge, 0.3 * radius);
+  EXPECT_LT(worst, 0.01 * radius);
 }

@@ -46,6 +46,15 @@ constexpr double tessellation_crease_angle = 30;
 // The refined edge length: this quantile of the tessellation's edge lengths, which are
 // the chords of the tightest curves (the ends of the facet strips of the smallest fillets).
 constexpr double refined_edge_quantile = 0.05;
+// The refined edge need not be shorter than the tightest radius the facets stand for
+// divided by this: a quarter turn of that radius is then six edges long, as fine as the
+// pipeline needs a fillet (a finer export's chords would only multiply the faces).
+constexpr double refined_edges_per_radius = 4;
+// Degrees: an edge whose facets turn by less than this is taken as flat for the radius
+// estimate (round-off of the export).
+constexpr double smallest_facet_turn = 0.5;
+// The tightest radius: this quantile of the radii that the edges of the curved faces stand for.
+constexpr double tightest_radius_quantile = 0.05;
 // Without `maximum_number_of_faces`: the refined mesh has at most about this many faces
 // (or as many as the input, if that is more). The remeshing takes most of the time of the
 // refinement, some 5 to 10 seconds per 100,000 faces made.
@@ -145,8 +154,10 @@ blend that one triangle spans.
     \cgalParamDescription{the edge length of the refined mesh}
     \cgalParamType{`double`}
     \cgalParamDefault{the 5th percentile of the edge lengths of `tm` (the chords of its
-      tightest curves), enlarged where needed so that `refined` has at most about
-      `maximum_number_of_faces` faces}
+      tightest curves), but not less than a quarter of the tightest radius its facets stand
+      for (the 5th percentile, over the edges that turn by 0.5 to 30 degrees, of the widths
+      of their two facets over twice the turn), enlarged where needed so that `refined` has
+      at most about `maximum_number_of_faces` faces}
   \cgalParamNEnd
   \cgalParamNBegin{maximum_number_of_faces}
     \cgalParamDescription{the most faces the default edge length gives `refined`}
@@ -209,6 +220,33 @@ refine_tessellation(const TriangleMesh& tm, TriangleMesh& refined, const NamedPa
     const std::size_t k = std::size_t(internal::refined_edge_quantile * double(lengths.size()));
     std::nth_element(lengths.begin(), lengths.begin() + k, lengths.end());
     length = lengths[k];
+    // the tightest radius of the curved faces: across an edge that turns by theta (less
+    // than a crease), its two facets, of widths w1 and w2 across it, stand for an arc of
+    // radius about (w1 + w2) / (2 theta); an export finer than a quarter of that radius
+    // needs no finer refinement
+    {
+      const double lowest = internal::smallest_facet_turn * M_PI / 180, highest = internal::tessellation_crease_angle * M_PI / 180;
+      std::vector<double> radii;
+      for(edge_descriptor e : edges(tm))
+      {
+        const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+        if(is_border(h, tm) || is_border(o, tm)) continue;
+        const internal::Vec3 a = point(source(h, tm)), b = point(target(h, tm));
+        const internal::Vec3 c = point(target(next(h, tm), tm)), d = point(target(next(o, tm), tm));
+        const internal::Vec3 n1 = cross(b - a, c - a), n2 = cross(a - b, d - b);
+        const double l = distance(a, b), s1 = norm(n1), s2 = norm(n2);
+        if(!(l > 0) || !(s1 > 0) || !(s2 > 0)) continue;
+        const double theta = std::acos((std::max)(-1., (std::min)(1., dot(n1, n2) / (s1 * s2))));
+        if(theta < lowest || theta >= highest) continue;
+        radii.push_back((s1 / l + s2 / l) / (2 * theta)); // s / l: the height of a facet over the edge
+      }
+      if(!radii.empty())
+      {
+        const std::size_t q = std::size_t(internal::tightest_radius_quantile * double(radii.size()));
+        std::nth_element(radii.begin(), radii.begin() + q, radii.end());
+        length = (std::max)(length, radii[q] / internal::refined_edges_per_radius);
+      }
+    }
     double area = 0;
     for(face_descriptor f : faces(tm))
     {
