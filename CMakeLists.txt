@@ -93,6 +93,17 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Surface_mesh_patch_layoutConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Surface_mesh_patch_layoutConfigVersion.cmake
         DESTINATION ${SMPL_INSTALL_CMAKEDIR})
 
+# The programs that instantiate the package's headers as a user's code does (the examples,
+# the tool, test/every_public_function.cpp) are built with the warnings a user may turn on,
+# as errors with SMPL_WERROR.
+set(SMPL_USER_WARNINGS "")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(SMPL_USER_WARNINGS -Wall -Wextra)
+  if(SMPL_WERROR)
+    list(APPEND SMPL_USER_WARNINGS -Werror)
+  endif()
+endif()
+
 if(SMPL_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -172,7 +172,7 @@ std::unique_ptr<Part> load(const std::string& path)
   PL::detect_initial_regions(p->mesh, rmap(p->initial, p->mesh), CGAL::parameters::face_curvature_map(fmap(*p)));
   p->region = p->initial;
   PL::grow_regions(p->mesh, rmap(p->region, p->mesh), CGAL::parameters::face_curvature_map(fmap(*p)));
-  p->graph = PL::extract_feature_graph(p->mesh, rmap(p->region, p->mesh));
+  p->graph = PL::extract_feature_graph_from_partition(p->mesh, rmap(p->region, p->mesh));
   for(std::size_t r = 0; r < p->graph.regions.size(); ++r) // the initial faces, as compute_feature_graph gives them
     for(auto f : p->mesh.faces())
       if(p->initial[f] == r) p->graph.regions[r].initial_faces.push_back(f);
@@ -360,7 +360,7 @@ int main(int argc, char** argv)
       benchmark::DoNotOptimize(r.data());
     });
     register_stage("4_extract_feature_graph", p, [](Part& q) {
-      auto g = PL::extract_feature_graph(q.mesh, rmap(q.region, q.mesh));
+      auto g = PL::extract_feature_graph_from_partition(q.mesh, rmap(q.region, q.mesh));
       benchmark::DoNotOptimize(g.nodes.data());
     });
     register_stage("5_smooth_feature_curves", p, [](Part& q) {

@@ -1,17 +1,10 @@
-# The examples instantiate the package's headers as a user's code does: they are built
-# with the warnings a user may turn on (-Wall -Wextra), as errors with SMPL_WERROR.
-set(smpl_example_warnings "")
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(smpl_example_warnings -Wall -Wextra)
-  if(SMPL_WERROR)
-    list(APPEND smpl_example_warnings -Werror)
-  endif()
-endif()
+# The examples and the tool, built with SMPL_USER_WARNINGS (-Wall -Wextra; -Werror with
+# SMPL_WERROR: see the top level).
 
 # The command-line tool that runs the whole job on a mesh file.
 add_executable(patch_layout patch_layout/patch_layout.cpp)
 target_link_libraries(patch_layout PRIVATE CGAL::Surface_mesh_patch_layout)
-target_compile_options(patch_layout PRIVATE ${smpl_example_warnings})
+target_compile_options(patch_layout PRIVATE ${SMPL_USER_WARNINGS})
 # --html embeds three.js and its OrbitControls (Debian's libjs-three) in the page it writes:
 # read at build time, never from the network
 find_file(SMPL_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
@@ -40,12 +33,12 @@ endif()
 # The pipeline on a Polyhedron_3: the functions are generic.
 add_executable(patch_layout_on_polyhedron patch_layout_on_polyhedron.cpp)
 target_link_libraries(patch_layout_on_polyhedron PRIVATE CGAL::Surface_mesh_patch_layout)
-target_compile_options(patch_layout_on_polyhedron PRIVATE ${smpl_example_warnings})
+target_compile_options(patch_layout_on_polyhedron PRIVATE ${SMPL_USER_WARNINGS})
 
 # Short programs to copy from, one per use.
 foreach(example curvatures_only feature_graph_only layout_from_user_graph whole_pipeline)
   add_executable(${example} Surface_mesh_patch_layout/${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Surface_mesh_patch_layout)
   target_compile_definitions(${example} PRIVATE SMPL_EXAMPLE_MESH="${PROJECT_SOURCE_DIR}/data/demo_box.off")
-  target_compile_options(${example} PRIVATE ${smpl_example_warnings})
+  target_compile_options(${example} PRIVATE ${SMPL_USER_WARNINGS})
 endforeach()

@@ -36,6 +36,16 @@ if(SMPL_BUILD_EXAMPLES)
     set_tests_properties(tool_html_report_in_a_browser PROPERTIES TIMEOUT 300)
   endif()
 endif()
+# every public function, built with the warnings of a user's build (see the top level)
+if(NOT SMPL_SANITIZE)
+  add_executable(every_public_function every_public_function.cpp)
+  target_link_libraries(every_public_function PRIVATE CGAL::Surface_mesh_patch_layout)
+  target_compile_options(every_public_function PRIVATE ${SMPL_USER_WARNINGS})
+  add_test(NAME every_public_function COMMAND every_public_function ${PROJECT_SOURCE_DIR}/data/demo_box.off)
+  set_tests_properties(every_public_function PROPERTIES PASS_REGULAR_EXPRESSION
+    "6 initial regions, 6 regions grown, 0 creases; graph of the partition: 6 regions; feature graph: 6 regions, 12 edges, 8 nodes.*6 face patches, 12 fillets, 8 node patches; 0 curve pieces not inserted.*coarse tessellation: no; refined: [0-9]+ faces")
+endif()
+
 # the examples (not built with SMPL_SANITIZE, see examples/CMakeLists.txt)
 if(SMPL_BUILD_EXAMPLES AND NOT SMPL_SANITIZE)
   # the example on a Polyhedron_3 finds the B-rep of demo_box: 6 planes, 12 fillets, 8 corners

@@ -472,7 +472,7 @@ TEST(FeatureGraph, UserPartitionWithLoopsAndBorders)
   for(face_descriptor f : m.faces())
     region[f] = CGAL::centroid(m.point(m.source(m.halfedge(f))), m.point(m.target(m.halfedge(f))),
                                m.point(m.target(m.next(m.halfedge(f))))).z() < 2 ? 0 : 1;
-  const Graph g = PL::extract_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
+  const Graph g = PL::extract_feature_graph_from_partition(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
   Result r{g, region};
   expect_invariants(m, r);
   EXPECT_TRUE(g.nodes.empty());
@@ -496,7 +496,7 @@ TEST(FeatureGraph, UserPartitionOfAGridIntoQuadrants)
                                   m.point(m.target(m.next(m.halfedge(f)))));
     region[f] = (c.x() < 2 ? 0 : 1) + (c.y() < 2 ? 0 : 2);
   }
-  const Graph g = PL::extract_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
+  const Graph g = PL::extract_feature_graph_from_partition(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
   Result r{g, region};
   expect_invariants(m, r);
   EXPECT_EQ(g.nodes.size(), 5u);
@@ -513,7 +513,7 @@ TEST(FeatureGraph, PartitionMustCoverEveryFace)
   CGAL::make_grid(2, 2, m, [](std::size_t i, std::size_t j) { return K::Point_3(double(i), double(j), 0); }, true);
   std::vector<std::size_t> region(m.number_of_faces(), 0);
   region[3] = PL::no_region;
-  EXPECT_THROW(PL::extract_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m))),
+  EXPECT_THROW(PL::extract_feature_graph_from_partition(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m))),
                PL::Invalid_input);
 }
 
@@ -554,4 +554,24 @@ TEST(FeatureGraph, RefusesRegionParametersOutsideTheirRanges)
   EXPECT_EQ(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::flatness_threshold(0.75)); }), "");
   EXPECT_EQ(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::stability_threshold(0.)); }), "");
   EXPECT_EQ(message([&] { PL::compute_feature_graph(p.mesh, rm, NP::minimum_region_area(0.)); }), "");
+}
+
+// The former name still builds the same graph (deprecated, so that existing code keeps compiling).
+TEST(FeatureGraph, FormerNameOfExtractFromPartitionGivesTheSameGraph)
+{
+  Mesh m;
+  CGAL::make_grid(4, 4, m, [](std::size_t i, std::size_t j) { return K::Point_3(double(i), double(j), 0); }, true);
+  std::vector<std::size_t> region(m.number_of_faces());
+  for(auto f : m.faces()) region[f.idx()] = f.idx() < m.number_of_faces() / 2 ? 0 : 1;
+  auto rm = boost::make_iterator_property_map(region.begin(), get(boost::face_index, m));
+  const Graph now = PL::extract_feature_graph_from_partition(m, rm);
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  const Graph before = PL::extract_feature_graph(m, rm);
+#pragma GCC diagnostic pop
+  ASSERT_EQ(now.regions.size(), 2u);
+  EXPECT_EQ(before.regions.size(), now.regions.size());
+  EXPECT_EQ(before.edges.size(), now.edges.size());
+  EXPECT_EQ(before.nodes.size(), now.nodes.size());
+  EXPECT_EQ(before.face_regions, now.face_regions);
 }

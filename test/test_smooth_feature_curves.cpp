@@ -275,7 +275,7 @@ TEST(SmoothedCurves, ClosedLoopsAreSmoothedAsLoops)
     const auto h = m.halfedge(f);
     region[f] = CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))).z() > 0 ? 0 : 1;
   }
-  const Graph g = PL::extract_feature_graph(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
+  const Graph g = PL::extract_feature_graph_from_partition(m, boost::make_iterator_property_map(region.begin(), get(boost::face_index, m)));
   ASSERT_EQ(g.edges.size(), 2u);
   const std::vector<Curve> curves = PL::smooth_feature_curves(m, g);
   const double h = mean_edge_length(m);

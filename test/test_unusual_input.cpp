@@ -554,7 +554,7 @@ TEST(UnusualInput, TwoRegionsSharingSeveralEdges)
   std::vector<std::size_t> compact(g0.regions.size(), 0);
   for(std::size_t r = 0, k = 0; r < g0.regions.size(); ++r) if(r != back && r != bottom) compact[r] = k++;
   for(std::size_t& r : region) r = compact[r];
-  const auto graph = PL::extract_feature_graph(p.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh)));
+  const auto graph = PL::extract_feature_graph_from_partition(p.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh)));
   ASSERT_EQ(graph.regions.size(), 4u);
   std::map<std::pair<std::size_t, std::size_t>, int> edges_between;
   for(const auto& e : graph.edges) if(!e.is_border()) ++edges_between[std::minmax(e.left_region, e.right_region)];

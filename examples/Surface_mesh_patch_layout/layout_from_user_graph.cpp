@@ -45,7 +45,7 @@ int main(int argc, char** argv)
     for(int k = 1; k < 3; ++k) if(std::abs(c[k]) > std::abs(c[axis])) axis = k;
     region[f] = std::size_t(2 * axis + (c[axis] < 0 ? 1 : 0));
   }
-  const PL::Feature_graph<Mesh> graph = PL::extract_feature_graph(mesh, region);
+  const PL::Feature_graph<Mesh> graph = PL::extract_feature_graph_from_partition(mesh, region);
   // the layout needs no initial regions: the flat parts are found from the curvatures
   const PL::Patch_layout<Mesh> layout = PL::compute_patch_layout(mesh, graph);
   std::cout << "user graph: " << graph.regions.size() << " regions, " << graph.number_of_feature_edges() << " edges, "

@@ -102,7 +102,7 @@ public:
   std::vector<Region> regions; ///< the regions, indexed by the labels of the region map
   /// The region of every face, by the face index of the `face_index_map` the graph was made
   /// with (`get_initialized_face_index_map()` of the named parameters). Filled by
-  /// `compute_feature_graph()` and `extract_feature_graph()`; a graph assembled by hand may
+  /// `compute_feature_graph()` and `extract_feature_graph_from_partition()`; a graph assembled by hand may
   /// leave it empty, and `compute_patch_layout()` then recovers the regions from the edges
   /// and the initial faces.
   std::vector<std::size_t> face_regions;

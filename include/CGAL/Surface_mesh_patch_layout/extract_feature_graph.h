@@ -42,25 +42,38 @@ the surface can be the input of the patch layout).
         `compute_feature_graph()` refuses (empty, not triangulated, non-manifold, ...)
 */
 template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
-Feature_graph<TriangleMesh> extract_feature_graph(const TriangleMesh& tm, FaceRegionMap region,
+Feature_graph<TriangleMesh> extract_feature_graph_from_partition(const TriangleMesh& tm, FaceRegionMap region,
                                                   const NamedParameters& np = parameters::default_values())
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   internal::check_input_mesh(tm, choose_parameter(get_parameter(np, internal_np::vertex_point),
                                                   get_const_property_map(CGAL::vertex_point, tm)),
-                             "extract_feature_graph");
+                             "extract_feature_graph_from_partition");
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   std::vector<std::size_t> label(num_faces(tm));
   std::size_t n = 0;
   for(auto f : faces(tm))
   {
     const std::size_t r = get(region, f);
-    if(r == no_region) throw Invalid_input("extract_feature_graph: a face has no region");
+    if(r == no_region) throw Invalid_input("extract_feature_graph_from_partition: a face has no region");
     label[get(fim, f)] = r;
     n = (std::max)(n, r + 1);
   }
   return internal::build_feature_graph(tm, fim, std::move(label), n);
+}
+
+/*!
+\ingroup PkgSurfaceMeshPatchLayoutRef
+\deprecated The former name of `extract_feature_graph_from_partition()`, whose name says
+that it starts from a partition (where `compute_feature_graph()` starts from the mesh).
+*/
+template <class TriangleMesh, class FaceRegionMap, class NamedParameters = parameters::Default_named_parameters>
+CGAL_DEPRECATED_MSG("use extract_feature_graph_from_partition()")
+Feature_graph<TriangleMesh> extract_feature_graph(const TriangleMesh& tm, FaceRegionMap region,
+                                                  const NamedParameters& np = parameters::default_values())
+{
+  return extract_feature_graph_from_partition(tm, region, np);
 }
 
 } // namespace Surface_mesh_patch_layout
