@@ -13,6 +13,7 @@
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/version.h>
 
 #include <algorithm>
 #include <cmath>
@@ -61,15 +62,28 @@ struct Html_table
   std::vector<std::pair<std::string, std::string>> rows;
 };
 
+// The int face property `name` of `mesh` (CGAL 5 finds it as a pair, CGAL 6 as an optional).
+template <class Point>
+auto int_face_property(const CGAL::Surface_mesh<Point>& mesh, const std::string& name)
+{
+  auto found = mesh.template property_map<typename CGAL::Surface_mesh<Point>::Face_index, int>(name);
+#if CGAL_VERSION_NR >= 1060000000
+  if(!found) throw Input_error("the result mesh has no face property " + name);
+  return *found;
+#else
+  if(!found.second) throw Input_error("the result mesh has no face property " + name);
+  return found.first;
+#endif
+}
+
 // Area, faces and neighbours of every cell of `mesh`, whose int face properties
 // "f:patch" and "f:patch_type" give each face's cell and its type; radius[c] (NaN: none)
 // as computed by the caller.
 template <class Point>
 std::vector<Cell_summary> summarize_cells(const CGAL::Surface_mesh<Point>& mesh, const std::vector<double>& radius)
 {
-  typedef CGAL::Surface_mesh<Point> Mesh;
-  const auto patch = mesh.template property_map<typename Mesh::Face_index, int>("f:patch").first;
-  const auto type = mesh.template property_map<typename Mesh::Face_index, int>("f:patch_type").first;
+  const auto patch = int_face_property(mesh, "f:patch");
+  const auto type = int_face_property(mesh, "f:patch_type");
   std::size_t n = radius.size();
   for(auto f : mesh.faces()) n = std::max(n, std::size_t(patch[f]) + 1);
   std::vector<Cell_summary> cells(n);
@@ -127,8 +141,7 @@ inline void write_number(std::ostream& os, double x)
 template <class Point>
 void write_layout_data(std::ostream& os, const CGAL::Surface_mesh<Point>& mesh, const std::vector<Cell_summary>& cells)
 {
-  typedef CGAL::Surface_mesh<Point> Mesh;
-  const auto patch = mesh.template property_map<typename Mesh::Face_index, int>("f:patch").first;
+  const auto patch = int_face_property(mesh, "f:patch");
   std::vector<std::size_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 0);
   os << "const layout = {\npositions: [";
   std::size_t k = 0;
