@@ -39,6 +39,27 @@ def chamfered_plate(d):
     cadgen.chamfer(v, top, ref, d)
 
 
+def top_filleted_box(r):
+    """A box whose top outline is filleted and whose vertical edges are sharp: at each top
+    corner a vertical crease runs into the meeting of two fillets."""
+    v = gmsh.model.occ.addBox(0, 0, 0, 4, 2.5, 1.5)
+    gmsh.model.occ.synchronize()
+    cadgen.fillet(v, cadgen.curves_where(v, cadgen.at_z(1.5)), r)
+
+
+def filleted_hexagonal_prism(r):
+    """A hexagonal prism whose top outline is filleted: its fillets meet at 120 degrees
+    above sharp vertical edges."""
+    occ = gmsh.model.occ
+    points = [occ.addPoint(1.6 * np.cos(k * np.pi / 3), 1.6 * np.sin(k * np.pi / 3), 0) for k in range(6)]
+    lines = [occ.addLine(points[k], points[(k + 1) % 6]) for k in range(6)]
+    face = occ.addPlaneSurface([occ.addCurveLoop(lines)])
+    out = occ.extrude([(2, face)], 0, 0, 1.2)
+    occ.synchronize()
+    v = [e for e in out if e[0] == 3][0][1]
+    cadgen.fillet(v, cadgen.curves_where(v, cadgen.at_z(1.2)), r)
+
+
 def step_block():
     """A block with two sharp steps: a stair profile in the x-z plane extruded along y."""
     occ = gmsh.model.occ
@@ -55,6 +76,10 @@ PARTS = [
     ("l_bracket_inner_noisy", lambda: l_bracket_inner(0.3), 0.05, 0.3, {"variant": "noisy", "noise": 0.05 * 0.05}),
     ("chamfered_plate", lambda: chamfered_plate(0.25), 0.05, None, {}),
     ("chamfered_plate_noisy", lambda: chamfered_plate(0.25), 0.05, None, {"variant": "noisy", "noise": 0.05 * 0.05}),
+    ("top_filleted_box", lambda: top_filleted_box(0.3), 0.05, 0.3, {}),
+    ("top_filleted_box_noisy", lambda: top_filleted_box(0.3), 0.05, 0.3, {"variant": "noisy", "noise": 0.05 * 0.05}),
+    ("top_filleted_box_coarse", lambda: top_filleted_box(0.3), 0.12, 0.3, {"variant": "coarse"}),
+    ("filleted_hexagonal_prism", lambda: filleted_hexagonal_prism(0.25), 0.05, 0.25, {}),
     ("step_block", step_block, 0.06, None, {}),
     ("step_block_coarse", step_block, 0.15, None, {"variant": "coarse"}),
 ]

@@ -15,6 +15,7 @@
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/generators.h>
 
@@ -22,8 +23,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <set>
 #include <vector>
@@ -160,13 +163,73 @@ TEST(CreasesInLayout, FilletsEndOnTheCreasesOfTheTopAndBottom)
 
 TEST(CreasesInLayout, NoisyChamferedBlockKeepsItsFaces)
 {
-  // planes, chamfers and fillets; vertex noise of 5 % of an edge
+  // planes, chamfers and fillets; vertex noise of 5 % of an edge. The top outline is
+  // filleted and the vertical edges below it are sharp: at each of the eight corners of
+  // the outline a crease runs into the meeting of two fillets, which the B-rep mitres
   const cad::Part p = cad::load("chamfered_block_noisy");
   const cad::Pipeline_run r = cad::layout_of(p.mesh);
   EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), std::size_t(p.count(cad::PLANE)));
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), std::size_t(p.count(cad::FILLET)));
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
+  EXPECT_TRUE(cycles_close(r.layout));
   const scoring::Partition_score s = labelled_score(p, r);
   EXPECT_GE(s.type_share, 0.95);
-  EXPECT_EQ(s.matched_planes, s.planes);
+  EXPECT_EQ(s.matched, s.surfaces);
+}
+
+TEST(CreasesInLayout, FilletsMeetAtASeamWhereACreaseRunsIntoThem)
+{
+  // a box whose top outline is filleted and whose vertical edges are sharp, meshed at 2.5
+  // edges per fillet radius: at each top corner two fillets meet above a crease, along a
+  // seam that continues the crease (the B-rep mitres them); no node patch
+  const cad::Part p = cad::load("top_filleted_box_coarse");
+  const cad::Pipeline_run r = cad::layout_of(p.mesh);
+  EXPECT_EQ(r.graph.number_of_creases(), 8u); // the four vertical edges and the bottom outline
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), 6u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 4u);
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
+  EXPECT_TRUE(cycles_close(r.layout));
+  // the seams: node curves between two fillets, on the B-rep's boundary between them
+  std::vector<K::Segment_3> brep_seams;
+  for(auto h : p.mesh.halfedges())
+  {
+    const face_descriptor a = p.mesh.face(h), b = p.mesh.face(p.mesh.opposite(h));
+    if(a != Mesh::null_face() && b != Mesh::null_face() && p.brep_class[a] == cad::FILLET && p.brep_class[b] == cad::FILLET &&
+       p.surface[a] != p.surface[b])
+      brep_seams.emplace_back(p.mesh.point(p.mesh.source(h)), p.mesh.point(p.mesh.target(h)));
+  }
+  ASSERT_FALSE(brep_seams.empty());
+  const double h = scoring::mean_edge_length(p.mesh);
+  std::size_t seams = 0;
+  for(const auto& c : r.layout.curves)
+  {
+    if(c.type != PL::Layout_curve_type::NODE || c.fillet == PL::Patch_layout<Mesh, K::FT>::none) continue;
+    ++seams;
+    EXPECT_NE(c.edge, c.fillet);
+    for(const auto& l : c.locations)
+    {
+      const K::Point_3 q = CGAL::Polygon_mesh_processing::construct_point(l, p.mesh);
+      double d = std::numeric_limits<double>::infinity();
+      for(const auto& s : brep_seams) d = std::min(d, std::sqrt(CGAL::squared_distance(q, s)));
+      EXPECT_LT(d, 1.5 * h) << "seam of node " << c.node;
+    }
+  }
+  EXPECT_EQ(seams, 4u);
+  const scoring::Partition_score s = labelled_score(p, r);
+  EXPECT_GE(s.type_share, 0.97);
+  EXPECT_EQ(s.matched, s.surfaces);
+  // cut along the layout: the same cells as exact face sets
+  Mesh cut = p.mesh;
+  auto patch = cut.add_property_map<face_descriptor, std::size_t>("f:patch").first;
+  auto type = cut.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
+  auto source = cut.add_property_map<face_descriptor, std::size_t>("f:source").first;
+  EXPECT_EQ(PL::split_along_patch_layout(cut, r.graph, r.layout, patch, type, source), 0u);
+  std::vector<std::size_t> patches, sources;
+  std::vector<int> types;
+  for(face_descriptor f : cut.faces()) { patches.push_back(patch[f]); types.push_back(int(type[f])); sources.push_back(source[f]); }
+  const scoring::Partition_score cs = scoring::score_partition(p.mesh, cut, sources, p.surface, p.brep_class, patches, &types);
+  EXPECT_GE(cs.type_share, 0.97);
+  EXPECT_EQ(cs.matched, cs.surfaces);
 }
 
 TEST(CreasesInLayout, NoisyPartWithoutFilletsKeepsItsPlanes)

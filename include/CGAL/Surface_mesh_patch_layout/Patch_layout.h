@@ -76,7 +76,10 @@ struct Patch_layout
     /// none for a node curve between a fillet and a node patch
     std::size_t region = none;
     /// BORDER and CREASE: the feature edge whose fillet it bounds, where the fillet ends on
-    /// the border or on the crease (`region` is then none); none where it bounds a face patch
+    /// the border or on the crease (`region` is then none); none where it bounds a face patch.
+    /// NODE: at a seam between two fillets that end on the border or a crease side by side
+    /// (a crease running into the meeting of two fillets), the fillet on its right, `edge`
+    /// being the one on its left; none for every other node curve
     std::size_t fillet = none;
     std::size_t node = none;   ///< NODE: the node it surrounds
     std::size_t start = none;  ///< offset node at its first vertex (none for a closed curve)

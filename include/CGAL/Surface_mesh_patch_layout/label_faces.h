@@ -96,6 +96,12 @@ std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh&
         left = c.fillet != none ? find(fillet_of_edge, c.fillet) : find(face_patch_of_region, c.region);
         break;
       case Layout_curve_type::NODE:
+        if(c.fillet != none) // a seam between two fillets
+        {
+          left = find(fillet_of_edge, c.edge);
+          right = find(fillet_of_edge, c.fillet);
+          break;
+        }
         left = c.region != none && c.edge != none ? find(fillet_of_edge, c.edge) : find(node_patch_of_node, c.node);
         if(c.region == none) { if(c.edge != none) right = find(fillet_of_edge, c.edge); }
         else if(!c.locations.empty())

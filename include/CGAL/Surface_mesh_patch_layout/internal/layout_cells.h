@@ -42,7 +42,7 @@ void make_cells(const Feature_graph<TriangleMesh>& graph, Layout& layout)
       of_edge[c.edge].push_back(i);
       if(c.type == Layout_curve_type::OFFSET) offset[c.edge] = 1;
     }
-    if(c.fillet != Layout::none) of_edge[c.fillet].push_back(i); // where the fillet ends on the border
+    if(c.fillet != Layout::none) of_edge[c.fillet].push_back(i); // where the fillet ends on the border, or a seam
   }
   // face patches
   for(std::size_t r = 0; r < graph.regions.size(); ++r)
@@ -90,7 +90,8 @@ void make_cells(const Feature_graph<TriangleMesh>& graph, Layout& layout)
   {
     const auto& c = layout.curves[i];
     const bool between_face_patch_and_fillet = c.region != Layout::none && c.edge != Layout::none;
-    if(c.type == Layout_curve_type::NODE && !between_face_patch_and_fillet)
+    const bool between_two_fillets = c.fillet != Layout::none; // a seam
+    if(c.type == Layout_curve_type::NODE && !between_face_patch_and_fillet && !between_two_fillets)
       curves_of_group[first_node[*groups.find(handle[c.node])]].push_back(i);
   }
   for(const auto& g : curves_of_group)

@@ -193,21 +193,57 @@ public:
     }
     return out;
   }
-  // The one edge of node n where a fillet ends on the mesh border (on a mesh cut along
-  // its creases: on a crease); none if n is not such a node (it has more edges than that
-  // one and the border edges beside it, or that edge is a loop).
-  std::size_t fillet_ending_on_border(std::size_t n) const
+  // Border node n and the nodes inside the mesh a tiny edge away from it: where fillets end
+  // on the border side by side, the graph can put their meeting a tiny edge away from the
+  // border, which the regions beside the border reach on both sides of it.
+  std::vector<std::size_t> border_end_nodes(std::size_t n) const
   {
-    const auto& node = graph_.nodes[n];
-    if(!node.on_border) return none;
-    std::size_t found = none;
-    for(std::size_t e : node.edges)
+    std::vector<std::size_t> out(1, n);
+    for(std::size_t e : graph_.nodes[n].edges)
     {
       const auto& edge = graph_.edges[e];
-      if(edge.is_border()) continue;
-      if(found != none || edge.is_closed() || edge.source_node == edge.target_node) return none;
-      found = e;
+      if(edge.is_border() || edge.is_closed() || !is_tiny(e)) continue;
+      const std::size_t m = edge.source_node == n ? edge.target_node : edge.source_node;
+      if(m != n && !graph_.nodes[m].on_border && std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
     }
+    return out;
+  }
+  // The edges along which fillets end on the mesh border (on a mesh cut along its creases:
+  // on a crease) at border node n: the edges of the nodes of border_end_nodes(n) but the
+  // border edges and the tiny edges between them, when none of them is closed or a loop
+  // (or another tiny edge); empty if n is not such a node. One fillet ends there between the
+  // border's two sides; two or more end side by side, as where a crease runs into the
+  // meeting of two fillets, each pair of them beside a region between.
+  std::vector<std::size_t> fillets_ending_on_border(std::size_t n) const
+  {
+    std::vector<std::size_t> found;
+    if(!graph_.nodes[n].on_border) return found;
+    const std::vector<std::size_t> group = border_end_nodes(n);
+    for(std::size_t m : group)
+      for(std::size_t e : graph_.nodes[m].edges)
+      {
+        const auto& edge = graph_.edges[e];
+        if(edge.is_border()) continue;
+        if(edge.is_closed() || edge.source_node == edge.target_node) return {};
+        const std::size_t other = edge.source_node == m ? edge.target_node : edge.source_node;
+        const bool inside_group = std::find(group.begin(), group.end(), other) != group.end();
+        if(inside_group && group.size() > 1) continue; // a tiny edge between them
+        if(is_tiny(e) && m != n) return {};
+        if(std::find(found.begin(), found.end(), e) == found.end()) found.push_back(e);
+      }
+    return found;
+  }
+  // Where fillets end on the border at border node n: the one among them that has region r
+  // on a side (none if not exactly one).
+  std::size_t fillet_beside_border(std::size_t n, std::size_t r) const
+  {
+    std::size_t found = none;
+    for(std::size_t e : fillets_ending_on_border(n))
+      if(graph_.edges[e].left_region == r || graph_.edges[e].right_region == r)
+      {
+        if(found != none) return none;
+        found = e;
+      }
     return found;
   }
   // the border edge of region r that ends at node n (none if there is none)

@@ -5,7 +5,8 @@
 // the two offset nodes of the edge's regions are joined by the cut of the mesh with the
 // plane through both and the mean of their normals; a face patch whose edge is not offset
 // is closed off the same way; the two halves of a split offset node are joined; the arc of
-// a rounded corner is a node curve as it is. Border edges are kept as border curves.
+// a rounded corner is a node curve as it is; where fillets end on the border side by side,
+// a seam between two of them. Border edges are kept as border curves.
 
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_NODE_CURVES_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_NODE_CURVES_H
@@ -67,7 +68,7 @@ std::vector<typename Context::Layout::Curve> border_curves(const Context& ctx, c
       for(std::size_t k = 0; k < vs.size(); ++k)
         if(squared_distance(ctx.point(vs[k]), p) < squared_distance(ctx.point(vs[best]), p)) best = k;
       split[end] = best;
-      fillet[end] = ctx.fillet_ending_on_border(n);
+      fillet[end] = ctx.fillet_beside_border(n, edge.left_region);
       at_node[end] = it->second;
       corner[end] = o->second;
     }
@@ -101,8 +102,10 @@ std::vector<typename Context::Layout::Curve> node_curves(const Context& ctx, con
   const auto& graph = ctx.graph();
   std::vector<Curve> out;
   // A node curve around node n from offset node `from` to `to`, crossing edge e (none if
-  // it crosses none); `region`: the face patch it closes off, if any (see Patch_layout::Curve).
-  auto add = [&](std::size_t n, std::size_t e, std::size_t from, std::size_t to, std::size_t region) {
+  // it crosses none); `region`: the face patch it closes off, if any (see Patch_layout::Curve);
+  // `in_plane`: a direction in the plane of the cut (by default the mean of the normals at
+  // both ends).
+  auto add = [&](std::size_t n, std::size_t e, std::size_t from, std::size_t to, std::size_t region, const Vec3* in_plane = nullptr) {
     if(from == none || to == none || from == to) return;
     const auto& a = offset_nodes[from].location;
     const auto& b = offset_nodes[to].location;
@@ -113,7 +116,8 @@ std::vector<typename Context::Layout::Curve> node_curves(const Context& ctx, con
     c.region = region;
     c.start = from;
     c.end = to;
-    c.locations = ctx.cutter().cut_either_way(a, b, ctx.face_normal(a.first), ctx.face_normal(b.first));
+    c.locations = in_plane != nullptr ? ctx.cutter().cut_either_way(a, b, *in_plane, *in_plane)
+                                      : ctx.cutter().cut_either_way(a, b, ctx.face_normal(a.first), ctx.face_normal(b.first));
     if(c.locations.empty()) // the cut did not reach: the chord, projected
       for(int k = 0; k <= node_chord_intervals; ++k)
         c.locations.push_back(k == 0 ? a : (k == node_chord_intervals ? b : ctx.project(ctx.point(a) + (ctx.point(b) - ctx.point(a)) * (double(k) / node_chord_intervals),
@@ -159,6 +163,60 @@ std::vector<typename Context::Layout::Curve> node_curves(const Context& ctx, con
     // on the border, whose pieces close it off there
     if(!nodes.at_border_end.count(edge.source_node)) add(edge.source_node, e, ends[1][0], ends[0][0], none);
     if(!nodes.at_border_end.count(edge.target_node)) add(edge.target_node, e, ends[0][1], ends[1][1], none);
+  }
+  // Where two fillets end on the border side by side, with a region between them (a crease
+  // that runs into the meeting of two fillets, as where two filleted edges meet at a corner
+  // above a sharp one): the seam between them, from the node on the border to the region's
+  // corner where both their offset curves end, as CAD kernels mitre such fillets; no node
+  // patch. Where the two offset curves end apart (the region's corner split or rounded),
+  // a curve from the node to each end, and the node patch between them.
+  for(const auto& at_border : nodes.at_border_end)
+  {
+    const std::size_t n = at_border.first;
+    for(std::size_t r : graph.nodes[n].regions)
+    {
+      if(ctx.border_edge_at(n, r) != none) continue;
+      std::vector<std::pair<std::size_t, std::size_t>> between; // (edge, side)
+      for(const auto& b : ctx.bounding_edges(n, r)) if(!ctx.is_tiny(b.first)) between.push_back(b);
+      if(between.size() != 2 || between[0].first == between[1].first) continue;
+      std::size_t corner[2] = {none, none};
+      for(int k = 0; k < 2; ++k)
+      {
+        auto it = offset.of_edge_side.find(std::make_pair(between[k].first, between[k].second));
+        if(it == offset.of_edge_side.end()) continue;
+        const auto& oc = offset.curves[it->second];
+        corner[k] = graph.edges[between[k].first].source_node == n ? oc.start : oc.end;
+      }
+      if(corner[0] == none || corner[1] == none) continue;
+      // seen from outside, the region lies counterclockwise after an edge it is on the left
+      // of as the edge leaves n
+      const std::size_t a = between[0].first, b = between[1].first;
+      const bool r_after_a = ctx.region_on_left(a, n, r) == 1;
+      if(corner[0] == corner[1])
+      {
+        // the seam lies in the plane of the crease (or border) it continues: through the
+        // node and where the outer side of a fillet leaves the border
+        Vec3 along_border;
+        const std::size_t on_border = offset_nodes[at_border.second].node;
+        for(std::size_t q : graph.nodes[on_border].regions)
+        {
+          auto o = nodes.of_corner.find(Node_region(on_border, q));
+          if(q == r || ctx.border_edge_at(on_border, q) == none || o == nodes.of_corner.end()) continue;
+          along_border = ctx.point(offset_nodes[at_border.second].location) - ctx.point(offset_nodes[o->second].location);
+          if(squared_norm(along_border) > 0) break;
+        }
+        const std::size_t size_before = out.size();
+        add(n, a, at_border.second, corner[0], none, squared_norm(along_border) > 0 ? &along_border : nullptr);
+        if(out.size() == size_before) continue;
+        Curve& seam = out.back(); // it runs into r: b lies on its left if r is after a
+        seam.edge = r_after_a ? b : a;
+        seam.fillet = r_after_a ? a : b;
+        continue;
+      }
+      // each with the node patch on its left, as above
+      if(r_after_a) { add(n, a, at_border.second, corner[0], none); add(n, b, corner[1], at_border.second, none); }
+      else { add(n, a, corner[0], at_border.second, none); add(n, b, at_border.second, corner[1], none); }
+    }
   }
   // at a split offset node, its two halves joined
   for(const auto& s : offset.split_ends_at)

@@ -57,8 +57,10 @@ struct Offset_nodes
   // (node, region, edge): where the offset curve of the edge ends at a split corner when
   // not at the first valid value of its distance function (see fillet_ends.h)
   std::map<Node_region_edge, Face_location> section_end;
-  // at a node where a fillet ends on the border: the offset node at the node's vertex,
-  // where the border pieces of the fillet's two sides meet
+  // at a node where fillets end on the border (and at the nodes a tiny edge away from it
+  // inside, see Layout_context::border_end_nodes()): the offset node at the border node's
+  // vertex, where the border pieces of the fillets' outer sides meet and the seams
+  // between the fillets begin (see node_curves.h)
   std::map<std::size_t, std::size_t> at_border_end;
 
   bool is_split(std::size_t n, std::size_t r) const { return split.count(Node_region(n, r)) > 0; }
@@ -196,8 +198,8 @@ typename Context::vertex_descriptor first_flat_vertex_along_border(const Context
 
 // The first guess of every offset node: for each node and each region around it, the
 // vertex of the region's flat part nearest to the node (none where there is none); where
-// a fillet ends on the border, the first flat vertex along the border, and an offset node
-// at the node itself.
+// fillets end on the border, in each region along the border the first flat vertex along
+// it, and an offset node at the node itself.
 template <class Context>
 Offset_nodes<typename Context::Layout> first_offset_nodes(const Context& ctx)
 {
@@ -205,14 +207,15 @@ Offset_nodes<typename Context::Layout> first_offset_nodes(const Context& ctx)
   const auto& graph = ctx.graph();
   for(std::size_t n = 0; n < graph.nodes.size(); ++n)
   {
-    const bool fillet_end = ctx.fillet_ending_on_border(n) != Context::none;
+    const bool fillet_end = !ctx.fillets_ending_on_border(n).empty();
     bool on_border = fillet_end;
     for(std::size_t r : graph.nodes[n].regions)
     {
-      auto w = fillet_end ? first_flat_vertex_along_border(ctx, n, r) : Context::Graph_traits::null_vertex();
+      const bool along_border = fillet_end && ctx.border_edge_at(n, r) != Context::none;
+      auto w = along_border ? first_flat_vertex_along_border(ctx, n, r) : Context::Graph_traits::null_vertex();
       if(w == Context::Graph_traits::null_vertex())
       {
-        on_border = false;
+        on_border = on_border && !along_border; // a region between two of the fillets has no border there
         w = nearest_flat_vertex(ctx, graph.nodes[n].vertex, r, flat_threshold(ctx, n, r));
       }
       if(w == Context::Graph_traits::null_vertex()) continue;
@@ -223,12 +226,12 @@ Offset_nodes<typename Context::Layout> first_offset_nodes(const Context& ctx)
       out.of_corner[Node_region(n, r)] = out.nodes.size();
       out.nodes.push_back(o);
     }
-    if(on_border) // both sides of the fillet reach the border
+    if(on_border) // the outer sides of the fillets reach the border
     {
       typename Context::Layout::Offset_node o;
       o.node = n;
       o.location = ctx.location_of_vertex_in_region(graph.nodes[n].vertex, graph.nodes[n].regions.front());
-      out.at_border_end[n] = out.nodes.size();
+      for(std::size_t m : ctx.border_end_nodes(n)) out.at_border_end[m] = out.nodes.size();
       out.nodes.push_back(o);
     }
   }
