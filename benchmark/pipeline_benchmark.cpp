@@ -56,6 +56,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace PL = CGAL::Surface_mesh_patch_layout;
@@ -183,15 +184,19 @@ std::unique_ptr<Part> load(const std::string& path)
 }
 
 // The whole pipeline as the tool and the README run it: the face curvatures once, for
-// every step; on the mesh it cuts (a fresh copy of the part, made outside the measurement)
+// every step; on the mesh it cuts (a fresh copy of the part, made outside the measurement).
+// With CGAL::Parallel_if_available_tag the stages that have a parallel mode use it (the
+// tool's setting); with CGAL::Sequential_tag, one core.
+template <class ConcurrencyTag>
 void whole_pipeline(Mesh& m)
 {
+  const auto tag = CGAL::parameters::concurrency_tag(ConcurrencyTag());
   std::vector<PL::Principal_curvatures<K>> curvature(m.number_of_faces());
   const auto fcm = boost::make_iterator_property_map(curvature.begin(), get(boost::face_index, m));
-  PL::estimate_face_principal_curvatures(m, fcm);
+  PL::estimate_face_principal_curvatures(m, fcm, tag);
   std::vector<std::size_t> r(m.number_of_faces());
   auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm));
-  auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm));
+  auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm).concurrency_tag(ConcurrencyTag()));
   std::vector<PL::Principal_curvatures<K>>().swap(curvature); // the cut needs no curvatures
   auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
   auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
@@ -318,6 +323,16 @@ public:
       std::printf("| %s | %.2f | %s | %.2f | %.2f (%.1fx) |\n", part.first.c_str(), pipeline * 1e-3, end_to_end, ours * 1e-3,
                   cgal * 1e-3, cgal / ours);
     }
+    std::printf("\n| part | whole pipeline in spatial order, one core (us/tri) | the same, parallel modes on %u cores (us/tri) | "
+                "speed-up |\n|---|---|---|---|\n", std::thread::hardware_concurrency());
+    for(const auto& part : by_part)
+    {
+      auto get = [&](const char* stage) { auto it = part.second.find(stage); return it == part.second.end() ? Result() : it->second; };
+      const double one = get("all_whole_pipeline_spatial_order").ns_per_triangle,
+                   all = get("all_whole_pipeline_spatial_order_parallel").ns_per_triangle;
+      if(!(one > 0) || !(all > 0)) continue;
+      std::printf("| %s | %.2f | %.2f | %.2fx |\n", part.first.c_str(), one * 1e-3, all * 1e-3, one / all);
+    }
   }
 };
 
@@ -381,10 +396,14 @@ int main(int argc, char** argv)
       PL::split_along_patch_layout(m, q.graph, q.layout, patch, type, source);
       benchmark::DoNotOptimize(m.number_of_faces());
     }, true, fresh_copy);
-    register_stage("all_whole_pipeline", p, [](Part& q) { whole_pipeline(q.work); }, true, fresh_copy);
+    register_stage("all_whole_pipeline", p, [](Part& q) { whole_pipeline<CGAL::Sequential_tag>(q.work); }, true, fresh_copy);
     // the same on the part stored in spatial order (sort_polygon_soup_spatially), and
     // the cost of that sort
-    register_stage("all_whole_pipeline_spatial_order", p, [](Part& q) { whole_pipeline(q.work); }, true,
+    register_stage("all_whole_pipeline_spatial_order", p, [](Part& q) { whole_pipeline<CGAL::Sequential_tag>(q.work); }, true,
+                   [](Part& q) { q.work = q.spatial; });
+    // and with the parallel modes, on every core the machine has (as the tool runs it)
+    register_stage("all_whole_pipeline_spatial_order_parallel", p,
+                   [](Part& q) { whole_pipeline<CGAL::Parallel_if_available_tag>(q.work); }, true,
                    [](Part& q) { q.work = q.spatial; });
     register_stage("0_sort_polygon_soup_spatially", p, [](Part& q) {
       PL::sort_polygon_soup_spatially(q.work_points, q.work_triangles);

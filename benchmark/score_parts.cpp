@@ -43,6 +43,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -208,9 +209,15 @@ int main(int argc, char** argv)
     else if(std::strcmp(argv[i], "--tau") == 0 && i + 1 < argc && (tau = std::atof(argv[i + 1])) > 0) ++i;
     else argc = 0;
   }
-  if(argc < 2)
+  if(argc < 2 || argv[1][0] == '-')
   {
     std::cerr << "usage: score_parts FOLDER [--no-peers] [--details] [--tau X] [--refine]\n";
+    return 2;
+  }
+  std::error_code error;
+  if(!std::filesystem::is_directory(argv[1], error))
+  {
+    std::cerr << "score_parts: " << argv[1] << " is not a folder\n";
     return 2;
   }
   std::vector<std::string> names;

@@ -21,6 +21,7 @@ import sys
 TABLES = {
     "pipeline-speed": "| part | whole pipeline (us/tri) | memory / mesh |",
     "tool-wait": "| part | whole pipeline in spatial order (us/tri) | tool end to end",
+    "pipeline-cores": "| part | whole pipeline in spatial order, one core",
 }
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 DOCUMENTS = [os.path.join(ROOT, "README.md"),

@@ -61,6 +61,21 @@ scoring::Partition_score labelled_score(const cad::Part& p, const cad::Pipeline_
   return scoring::score_partition(p.mesh, p.mesh, source, p.surface, p.brep_class, patch, &t);
 }
 
+// The mesh cut along the layout (no curve piece left out), its cells scored against the
+// part's B-rep.
+scoring::Partition_score cut_score(const cad::Part& p, const cad::Pipeline_run& r)
+{
+  Mesh cut = p.mesh;
+  auto patch = cut.add_property_map<face_descriptor, std::size_t>("f:patch").first;
+  auto type = cut.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
+  auto source = cut.add_property_map<face_descriptor, std::size_t>("f:source").first;
+  EXPECT_EQ(PL::split_along_patch_layout(cut, r.graph, r.layout, patch, type, source), 0u);
+  std::vector<std::size_t> patches, sources;
+  std::vector<int> types;
+  for(face_descriptor f : cut.faces()) { patches.push_back(patch[f]); types.push_back(int(type[f])); sources.push_back(source[f]); }
+  return scoring::score_partition(p.mesh, cut, sources, p.surface, p.brep_class, patches, &types);
+}
+
 // Every cycle of every cell closes: each curve ends at the offset node where the next begins.
 template <class Layout>
 bool cycles_close(const Layout& layout)
@@ -148,15 +163,7 @@ TEST(CreasesInLayout, FilletsEndOnTheCreasesOfTheTopAndBottom)
   EXPECT_GE(s.type_share, 0.97);
   EXPECT_EQ(s.matched, s.surfaces);
   // cut along the layout, the cells are exact face sets with the same answer
-  Mesh cut = p.mesh;
-  auto patch = cut.add_property_map<face_descriptor, std::size_t>("f:patch").first;
-  auto type = cut.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
-  auto source = cut.add_property_map<face_descriptor, std::size_t>("f:source").first;
-  EXPECT_EQ(PL::split_along_patch_layout(cut, r.graph, r.layout, patch, type, source), 0u);
-  std::vector<std::size_t> patches, sources;
-  std::vector<int> types;
-  for(face_descriptor f : cut.faces()) { patches.push_back(patch[f]); types.push_back(int(type[f])); sources.push_back(source[f]); }
-  const scoring::Partition_score cs = scoring::score_partition(p.mesh, cut, sources, p.surface, p.brep_class, patches, &types);
+  const scoring::Partition_score cs = cut_score(p, r);
   EXPECT_GE(cs.type_share, 0.97);
   EXPECT_EQ(cs.matched, cs.surfaces);
 }
@@ -219,15 +226,7 @@ TEST(CreasesInLayout, FilletsMeetAtASeamWhereACreaseRunsIntoThem)
   EXPECT_GE(s.type_share, 0.97);
   EXPECT_EQ(s.matched, s.surfaces);
   // cut along the layout: the same cells as exact face sets
-  Mesh cut = p.mesh;
-  auto patch = cut.add_property_map<face_descriptor, std::size_t>("f:patch").first;
-  auto type = cut.add_property_map<face_descriptor, PL::Cell_type>("f:type").first;
-  auto source = cut.add_property_map<face_descriptor, std::size_t>("f:source").first;
-  EXPECT_EQ(PL::split_along_patch_layout(cut, r.graph, r.layout, patch, type, source), 0u);
-  std::vector<std::size_t> patches, sources;
-  std::vector<int> types;
-  for(face_descriptor f : cut.faces()) { patches.push_back(patch[f]); types.push_back(int(type[f])); sources.push_back(source[f]); }
-  const scoring::Partition_score cs = scoring::score_partition(p.mesh, cut, sources, p.surface, p.brep_class, patches, &types);
+  const scoring::Partition_score cs = cut_score(p, r);
   EXPECT_GE(cs.type_share, 0.97);
   EXPECT_EQ(cs.matched, cs.surfaces);
 }

@@ -188,6 +188,11 @@ Border edges (on an open mesh) are kept as border curves of the face patches the
 Where a fillet ends on the border (a single feature edge reaches it at a node), each of
 its sides ends where the border enters the flat part of its region, and the pieces of
 border between those points and the node bound the fillet: no node patch is made there.
+Where two fillets end on the border side by side, a region between them (two filleted
+edges of a face meeting at a corner above a crease or the border), the two are joined
+along a seam: a node curve from the node on the border to that region's corner, in the
+plane of the crease it continues, with one fillet on each side (`Patch_layout::Curve::fillet`
+names the second), as CAD kernels mitre such fillets; again no node patch.
 
 Creases (edges of the graph with `Feature_graph::Edge::crease`) get no fillet and no
 offset curve. The layout is built on the mesh cut open along them, where each crease is a
