@@ -211,9 +211,10 @@ public:
   // The edges along which fillets end on the mesh border (on a mesh cut along its creases:
   // on a crease) at border node n: the edges of the nodes of border_end_nodes(n) but the
   // border edges and the tiny edges between them, when none of them is closed or a loop
-  // (or another tiny edge); empty if n is not such a node. One fillet ends there between the
-  // border's two sides; two or more end side by side, as where a crease runs into the
-  // meeting of two fillets, each pair of them beside a region between.
+  // (or another tiny edge), and when each region along the border at n is beside exactly
+  // one of them; empty if n is not such a node. One fillet ends there between the border's
+  // two sides; two or more end side by side, as where a crease runs into the meeting of two
+  // fillets, each pair of them beside a region between.
   std::vector<std::size_t> fillets_ending_on_border(std::size_t n) const
   {
     std::vector<std::size_t> found;
@@ -231,6 +232,15 @@ public:
         if(is_tiny(e) && m != n) return {};
         if(std::find(found.begin(), found.end(), e) == found.end()) found.push_back(e);
       }
+    // each region along the border there is the outer side of exactly one of them (a region
+    // on both sides of the border would be the outer side of two: no such end)
+    for(std::size_t r : graph_.nodes[n].regions)
+    {
+      if(border_edge_at(n, r) == none) continue;
+      std::size_t beside = 0;
+      for(std::size_t e : found) beside += graph_.edges[e].left_region == r || graph_.edges[e].right_region == r;
+      if(beside != 1) return {};
+    }
     return found;
   }
   // Where fillets end on the border at border node n: the one among them that has region r
