@@ -183,6 +183,32 @@ endif()
 expect_exit(2 "${TOOL}" "${WORK}/small_sharp_box.off" --sharpness-angle 0)
 expect_exit(2 "${TOOL}" "${WORK}/small_sharp_box.off" --sharpness-angle 200)
 
+# fillets that meet above a crease (a box whose top outline is filleted over sharp vertical
+# edges): one seam at each of the four top corners, between two different fillets, and no
+# node patch
+expect_exit(0 "${TOOL}" "${DATA}/top_filleted_box_coarse.off" -o "${WORK}/top_filleted.ply" --quiet
+            --report "${WORK}/top_filleted.json")
+file(READ "${WORK}/top_filleted.json" top_filleted)
+string(JSON node_patches GET "${top_filleted}" patch_layout node_patches)
+string(JSON n_curves LENGTH "${top_filleted}" curves)
+set(seams 0)
+math(EXPR last "${n_curves} - 1")
+foreach(i RANGE ${last})
+  string(JSON seam ERROR_VARIABLE no_seam GET "${top_filleted}" curves ${i} seam)
+  if(NOT no_seam AND seam)
+    string(JSON left GET "${top_filleted}" curves ${i} fillets 0)
+    string(JSON right GET "${top_filleted}" curves ${i} fillets 1)
+    string(JSON type GET "${top_filleted}" curves ${i} type)
+    if(left EQUAL right OR NOT type STREQUAL "node")
+      message(FATAL_ERROR "seam ${i}: a ${type} curve between fillets ${left} and ${right}")
+    endif()
+    math(EXPR seams "${seams} + 1")
+  endif()
+endforeach()
+if(NOT seams EQUAL 4 OR NOT node_patches EQUAL 0)
+  message(FATAL_ERROR "top_filleted_box_coarse: ${seams} seams and ${node_patches} node patches, not 4 and 0")
+endif()
+
 # a coarse tessellation (112 triangles, as an STL export) is refined; -o writes the refined
 # mesh cut, --no-cut the input's own 112 faces labelled, --no-refine runs on it as it is
 file(COPY "${DATA}/chamfered_block_cadlike.off" DESTINATION "${WORK}")

@@ -434,6 +434,14 @@ void write_layout_curves(Json_writer& j, const Layout& layout, const Curve_point
       j.field("type", "node");
       j.field("node", (unsigned long)c.node);
       if(c.edge != Layout::none) j.field("edge", (unsigned long)c.edge);
+      if(c.fillet != Layout::none) // a seam: the feature edges of the fillets on its left and right
+      {
+        j.field("seam", true);
+        j.key("fillets").begin_array();
+        j.value((unsigned long)c.edge);
+        j.value((unsigned long)c.fillet);
+        j.end_array();
+      }
     }
     j.field("closed", c.closed);
     j.field("curves_file_line", (unsigned long)(line + 1));
