@@ -76,6 +76,17 @@ scoring::Partition_score cut_score(const cad::Part& p, const cad::Pipeline_run& 
   return scoring::score_partition(p.mesh, cut, sources, p.surface, p.brep_class, patches, &types);
 }
 
+// The layout of `r`, as labelled faces and as the cut mesh, matches every B-rep surface of
+// the part one to one with at least `type_share` of the area typed as the B-rep types it.
+void expect_every_surface_matched(const cad::Part& p, const cad::Pipeline_run& r, double type_share)
+{
+  for(const scoring::Partition_score& s : {labelled_score(p, r), cut_score(p, r)})
+  {
+    EXPECT_GE(s.type_share, type_share);
+    EXPECT_EQ(s.matched, s.surfaces);
+  }
+}
+
 // Every cycle of every cell closes: each curve ends at the offset node where the next begins.
 template <class Layout>
 bool cycles_close(const Layout& layout)
@@ -159,13 +170,8 @@ TEST(CreasesInLayout, FilletsEndOnTheCreasesOfTheTopAndBottom)
   EXPECT_EQ(r.cells(PL::Cell_type::FILLET), 4u);
   EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
   EXPECT_TRUE(cycles_close(r.layout));
-  const scoring::Partition_score s = labelled_score(p, r);
-  EXPECT_GE(s.type_share, 0.97);
-  EXPECT_EQ(s.matched, s.surfaces);
-  // cut along the layout, the cells are exact face sets with the same answer
-  const scoring::Partition_score cs = cut_score(p, r);
-  EXPECT_GE(cs.type_share, 0.97);
-  EXPECT_EQ(cs.matched, cs.surfaces);
+  // labelled, and cut along the layout (the cells as exact face sets): the same answer
+  expect_every_surface_matched(p, r, 0.97);
 }
 
 TEST(CreasesInLayout, NoisyChamferedBlockKeepsItsFaces)
@@ -222,13 +228,8 @@ TEST(CreasesInLayout, FilletsMeetAtASeamWhereACreaseRunsIntoThem)
     }
   }
   EXPECT_EQ(seams, 4u);
-  const scoring::Partition_score s = labelled_score(p, r);
-  EXPECT_GE(s.type_share, 0.97);
-  EXPECT_EQ(s.matched, s.surfaces);
-  // cut along the layout: the same cells as exact face sets
-  const scoring::Partition_score cs = cut_score(p, r);
-  EXPECT_GE(cs.type_share, 0.97);
-  EXPECT_EQ(cs.matched, cs.surfaces);
+  // labelled, and cut along the layout (the cells as exact face sets): the same answer
+  expect_every_surface_matched(p, r, 0.97);
 }
 
 TEST(CreasesInLayout, NoisyPartWithoutFilletsKeepsItsPlanes)
