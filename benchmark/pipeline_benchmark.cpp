@@ -191,13 +191,14 @@ template <class ConcurrencyTag>
 void whole_pipeline(Mesh& m)
 {
   const auto tag = CGAL::parameters::concurrency_tag(ConcurrencyTag());
-  std::vector<PL::Principal_curvatures<K>> curvature(m.number_of_faces());
-  const auto fcm = boost::make_iterator_property_map(curvature.begin(), get(boost::face_index, m));
+  // in single precision, as the tool keeps them
+  PL::Single_precision_curvature_map<K, boost::property_map<Mesh, boost::face_index_t>::const_type> fcm(m.number_of_faces(),
+                                                                                                        get(boost::face_index, m));
   PL::estimate_face_principal_curvatures(m, fcm, tag);
   std::vector<std::size_t> r(m.number_of_faces());
   auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm));
   auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm).concurrency_tag(ConcurrencyTag()));
-  std::vector<PL::Principal_curvatures<K>>().swap(curvature); // the cut needs no curvatures
+  fcm = {}; // the cut needs no curvatures
   auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
   auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
   auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;

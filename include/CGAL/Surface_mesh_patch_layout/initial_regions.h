@@ -16,6 +16,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parameter_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
@@ -53,7 +54,7 @@ inline double otsu_flatness_threshold(const Curvature_classes& classes)
 inline Curvature_classes face_curvature_classes(const std::vector<Face_k>& curv, const std::vector<float>& area,
                                                 double mean_edge)
 {
-  std::vector<float> abs_k(curv.size());
+  std::vector<float> abs_k = large_array<float>(curv.size());
   for(std::size_t i = 0; i < curv.size(); ++i) abs_k[i] = std::abs(curv[i].k_max);
   return split_curvature_classes(abs_k, area, mean_edge);
 }
@@ -79,8 +80,8 @@ inline std::size_t label_flat_components(const Face_adjacency& adjacency, const 
                                          std::vector<std::size_t>& label, const Exactly_flat& exact = {},
                                          const std::vector<char>& wall = {})
 {
-  label.assign(adjacency.size(), no_region);
-  std::vector<char> visited(adjacency.size(), 0);
+  assign_large(label, adjacency.size(), no_region);
+  std::vector<char> visited = large_array<char>(adjacency.size(), 0);
   std::vector<std::size_t> component, stack;
   auto flat = [&](std::size_t i) { return std::abs(curv[i].k_max) < tau; };
   std::size_t count = 0;
@@ -134,14 +135,14 @@ Exactly_flat exactly_flat_faces(const TriangleMesh& tm, VertexPointMap vpm, Face
   const Face_geometry<TriangleMesh, VertexPointMap> geometry(tm, vpm);
   // the normals of the faces not below tau and of their neighbours (most faces of a
   // part lie inside its planes, below tau, and need none)
-  std::vector<char> needed(adjacency.size(), 0);
+  std::vector<char> needed = large_array<char>(adjacency.size(), 0);
   for(std::size_t i = 0; i < adjacency.size(); ++i)
     if(!(std::abs(curv[i].k_max) < tau))
     {
       needed[i] = 1;
       for(const Face_adjacency::Index j : adjacency[i]) if(j != Face_adjacency::none) needed[j] = 1;
     }
-  std::vector<Vec3f> normal(adjacency.size());
+  std::vector<Vec3f> normal = large_array<Vec3f>(adjacency.size());
   for(auto f : faces(tm)) if(needed[get(fim, f)]) normal[get(fim, f)] = geometry.normal(f);
   // float normals resolve the sine of the angle, not its cosine
   auto coplanar = [&](std::size_t a, std::size_t b) {
@@ -221,7 +222,7 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
     const bool clean = classes.separation() >= clean_mesh_separation;
     const double band = clean ? wall_curvature_band : noisy_wall_curvature_band;
     const double cap = wall_curvature_cap(fp.curvature, fp.area, fp.tau, band);
-    std::vector<Vec3f> normal(fp.curvature.size()); // of the faces a wall can have
+    std::vector<Vec3f> normal = large_array<Vec3f>(fp.curvature.size()); // of the faces a wall can have
     for(auto f : faces(tm))
     {
       const double k = std::abs(fp.curvature[get(fim, f)].k_max);

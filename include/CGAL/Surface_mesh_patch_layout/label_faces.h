@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
@@ -148,7 +149,7 @@ void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleM
   // graph's mesh; a face split by a cut keeps its descriptor for one of its pieces)
   std::size_t sources = 0;
   for(face_descriptor f : faces(tm)) sources = (std::max)(sources, std::size_t(get(source, f)) + 1);
-  std::vector<std::uint32_t> region(sources, unlabelled);
+  std::vector<std::uint32_t> region = large_array<std::uint32_t>(sources, unlabelled);
   for(std::size_t r = 0; r < graph.regions.size(); ++r)
     for(face_descriptor f : graph.regions[r].initial_faces) region[get(source, f)] = std::uint32_t(r);
   // a region without initial faces (a face too small for a flat part, bounded by creases)
@@ -307,7 +308,7 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
   // splits no face; the faces on its two sides are told apart by the flood from the
   // other curves, which stops there.
   const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
-  std::vector<char> on_crease(graph.number_of_creases() > 0 ? num_halfedges(tm) : 0, 0);
+  std::vector<char> on_crease = large_array<char>(graph.number_of_creases() > 0 ? num_halfedges(tm) : 0, 0);
   for(const auto& e : graph.edges)
     if(e.crease)
       for(halfedge_descriptor h : e.halfedges) on_crease[get(him, h)] = on_crease[get(him, opposite(h, tm))] = 1;
@@ -333,7 +334,7 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
     }
   }
   std::stable_sort(by_face.begin(), by_face.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::uint32_t> first_piece(num_faces(tm) + 1, 0);
+  std::vector<std::uint32_t> first_piece = large_array<std::uint32_t>(num_faces(tm) + 1, 0);
   for(const auto& fp : by_face) ++first_piece[fp.first + 1];
   for(std::size_t i = 0; i + 1 < first_piece.size(); ++i) first_piece[i + 1] += first_piece[i];
   std::vector<Curve_piece> pieces;
@@ -366,7 +367,7 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
 
   // 32-bit labels (the input checks bound the number of faces): half the memory
   const std::uint32_t unlabelled = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> label(num_faces(tm), unlabelled);
+  std::vector<std::uint32_t> label = large_array<std::uint32_t>(num_faces(tm), unlabelled);
   std::deque<face_descriptor> queue;
   for(face_descriptor f : faces(tm))
   {

@@ -13,6 +13,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/normal_cycle_diffusion.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parameter_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
@@ -142,8 +143,8 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const std::vector<float> face_area = face_areas(tm, vpm, fim);
   auto class_separation = [&]() {
-    std::vector<float> face_k(num_faces(tm));
-    std::vector<std::array<float, 2>> vertex_k(diffusion.size());
+    std::vector<float> face_k = large_array<float>(num_faces(tm));
+    std::vector<std::array<float, 2>> vertex_k = large_array<std::array<float, 2>>(diffusion.size());
     parallel_for<Concurrency_tag>(diffusion.size(), [&](std::size_t i) {
       const Principal_frame frame = diffusion.frame(i);
       vertex_k[i] = {float(frame.k_max), float(frame.k_min)};
@@ -217,7 +218,7 @@ public:
   Single_precision_curvature_map() = default;
   /// a map of `n` keys (zero curvatures), indexed by `index`
   Single_precision_curvature_map(std::size_t n, IndexMap index)
-    : m_frames(std::make_shared<std::vector<internal::Stored_frame>>(n)), m_index(index)
+    : m_frames(std::make_shared<std::vector<internal::Stored_frame>>(internal::large_array<internal::Stored_frame>(n))), m_index(index)
   {}
 
   /// the curvatures of `k`, in the precision of `GeomTraits::FT`
@@ -434,7 +435,7 @@ double face_curvatures_across_all_edges(const TriangleMesh& tm, FaceCurvatureMap
   std::vector<internal::Stored_frame> frame;
   const double radius = internal::diffuse_vertex_curvatures(tm, np, "estimate_face_principal_curvatures",
                                                             [&](const auto& diffusion) {
-    frame.resize(num_vertices(tm));
+    assign_large(frame, num_vertices(tm));
     for(std::size_t i = 0; i < diffusion.size(); ++i) frame[get(vim, diffusion.vertex(i))] = diffusion.frame(i);
   });
   average_principal_curvatures_per_face(tm, internal::Stored_frame_map<GT, std::decay_t<decltype(vim)>>{&frame, vim},
@@ -450,7 +451,7 @@ double curvatures_beside_creases(const Crease_cut<TriangleMesh>& cut, const Name
 {
   typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
                                                        CGAL::Sequential_tag>::type Concurrency_tag;
-  frames.assign(num_faces(cut.mesh), Stored_frame());
+  assign_large(frames, num_faces(cut.mesh), Stored_frame());
   const auto fim = get(boost::face_index, cut.mesh);
   const Stored_frame_map<typename Crease_cut<TriangleMesh>::Kernel, decltype(fim)> map{&frames, fim};
   if constexpr(parameters::is_default_parameter<NamedParameters, internal_np::ball_radius_t>::value)

@@ -8,6 +8,7 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_REGION_GROWING_H
 
 #include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -42,6 +43,7 @@ inline double median_stability_threshold(const std::vector<Face_k>& curv, const 
                                          const std::vector<std::size_t>& initial)
 {
   std::vector<std::pair<double, double>> values;
+  reserve_large(values, curv.size());
   for(std::size_t i = 0; i < curv.size(); ++i)
     if(initial[i] == no_region) values.emplace_back(std::abs(curv[i].k_max), area[i]);
   return 0.5 * weighted_quantile(values, 0.5);
@@ -109,7 +111,7 @@ inline std::size_t grow_regions_impl(const Face_adjacency& adjacency, const std:
                                      const std::vector<Vec3f>& centroid, std::size_t n_initial, double t,
                                      std::vector<std::size_t>& region)
 {
-  std::vector<Face_kind> kind(region.size());
+  std::vector<Face_kind> kind = large_array<Face_kind>(region.size());
   for(std::size_t i = 0; i < region.size(); ++i)
     kind[i] = region[i] != no_region ? Face_kind::INITIAL : face_kind(curv[i], t);
 
@@ -125,7 +127,7 @@ inline std::size_t grow_regions_impl(const Face_adjacency& adjacency, const std:
       if(j != Face_adjacency::none) { mean_spacing += distance(centroid[i], centroid[j]); ++pairs; }
   mean_spacing = pairs > 0 ? mean_spacing / double(pairs) : 1.;
   const double compactness = 0.05 * typical / mean_spacing;
-  std::vector<float> path(region.size(), 0.f);
+  std::vector<float> path = large_array<float>(region.size(), 0.f);
   grow_stage(adjacency, centroid, region, path, [&](std::size_t j) { return kind[j] == Face_kind::STABLE; },
              abs_k_max, compactness);
   grow_stage(adjacency, centroid, region, path, [&](std::size_t j) { return kind[j] == Face_kind::UNSTABLE; },

@@ -8,6 +8,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -89,7 +90,7 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
   for(auto f : faces(tm)) ++graph.regions[region[get(fim, f)]].number_of_faces;
 
   // nodes: where three boundary edges meet, one meets the border, or a crease meets a blend
-  std::vector<std::size_t> node_of(num_vertices(tm), none);
+  std::vector<std::size_t> node_of = large_array<std::size_t>(num_vertices(tm), none);
   for(vertex_descriptor v : vertices(tm))
   {
     const std::size_t i = get(vim, v);
@@ -112,7 +113,7 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
   auto node_at = [&](vertex_descriptor v) { return node_of[get(vim, v)]; };
 
   // edges: chains of canonical boundary halfedges, from node to node, then the loops
-  std::vector<std::size_t> edge_of(num_halfedges(tm), none);
+  std::vector<std::size_t> edge_of = large_array<std::size_t>(num_halfedges(tm), none);
   auto walk = [&](halfedge_descriptor start, bool closed)
   {
     typename Graph::Edge edge;
@@ -148,7 +149,7 @@ Feature_graph<TriangleMesh> build_feature_graph(const TriangleMesh& tm, FaceInde
       walk(h, true);
 
   // boundary cycles of the regions
-  std::vector<char> seen(num_halfedges(tm), 0);
+  std::vector<char> seen = large_array<char>(num_halfedges(tm), 0);
   auto use_of = [&](halfedge_descriptor h) -> typename Graph::Edge_use
   {
     if(is_canonical(h)) return {edge_of[get(him, h)], false};

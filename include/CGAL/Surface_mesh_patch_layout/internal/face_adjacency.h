@@ -4,6 +4,8 @@
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FACE_ADJACENCY_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FACE_ADJACENCY_H
 
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
+
 #include <CGAL/boost/graph/iterator.h>
 
 #include <array>
@@ -38,7 +40,7 @@ public:
     typedef boost::graph_traits<TriangleMesh> GT;
     if(num_faces(tm) >= std::size_t(none))
       throw std::length_error("Surface_mesh_patch_layout: more than 2^32 - 1 faces");
-    neighbors_.resize(num_faces(tm));
+    assign_large(neighbors_, num_faces(tm));
     for(auto f : faces(tm))
     {
       std::array<Index, 3>& n = neighbors_[get(fim, f)];

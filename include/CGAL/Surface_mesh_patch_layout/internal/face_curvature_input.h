@@ -5,6 +5,7 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FACE_CURVATURE_INPUT_H
 
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -29,7 +30,7 @@ std::vector<Value> face_curvatures_of(const TriangleMesh& tm, const NamedParamet
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
 
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  std::vector<Value> frames(num_faces(tm));
+  std::vector<Value> frames = large_array<Value>(num_faces(tm));
   if constexpr(!is_default_parameter<NamedParameters, internal_np::face_curvature_map_t>::value)
   {
     const auto fcm = get_parameter(np, internal_np::face_curvature_map);
@@ -38,7 +39,7 @@ std::vector<Value> face_curvatures_of(const TriangleMesh& tm, const NamedParamet
   }
   else
   {
-    std::vector<Stored_frame> computed(num_faces(tm));
+    std::vector<Stored_frame> computed = large_array<Stored_frame>(num_faces(tm));
     estimate_face_principal_curvatures(tm, Stored_frame_map<GT, std::decay_t<decltype(fim)>>{&computed, fim}, np);
     if constexpr(std::is_same<Value, Stored_frame>::value) frames.swap(computed);
     else std::copy(computed.begin(), computed.end(), frames.begin());

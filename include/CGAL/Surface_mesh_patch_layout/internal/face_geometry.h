@@ -4,6 +4,7 @@
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FACE_GEOMETRY_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FACE_GEOMETRY_H
 
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
@@ -75,7 +76,7 @@ private:
 template <class T, class TriangleMesh, class VertexPointMap, class FaceIndexMap, class Value>
 std::vector<T> per_face(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const Value& value)
 {
-  std::vector<T> out(num_faces(tm));
+  std::vector<T> out = large_array<T>(num_faces(tm));
   for(auto f : faces(tm))
   {
     const auto h = halfedge(f, tm);

@@ -13,6 +13,7 @@
 #include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/feature_polyline.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/lazy_vertex_values.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/plane_cut.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/straightest_geodesic.h>
@@ -67,9 +68,9 @@ public:
     : tm_(tm), vpm_(vpm), vim_(vim), fim_(fim), graph_(graph), feature_curves_(feature_curves), projection_(projection),
       walker_(tm, vpm), cutter_(tm, vpm), vertex_k_(num_vertices(tm))
   {
-    abs_k_max_.resize(face_curvature.size());
+    assign_large(abs_k_max_, face_curvature.size());
     for(std::size_t i = 0; i < face_curvature.size(); ++i) abs_k_max_[i] = std::abs(face_curvature[i].k_max);
-    initial_.assign(num_faces(tm_), 0);
+    assign_large(initial_, num_faces(tm_), char(0));
     for(const auto& r : graph_.regions)
       for(face_descriptor f : r.initial_faces) initial_[get(fim_, f)] = 1;
     // the regions of the faces: the graph's own labels, or recovered from the graph when

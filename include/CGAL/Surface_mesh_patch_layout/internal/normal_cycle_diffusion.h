@@ -4,6 +4,7 @@
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_NORMAL_CYCLE_DIFFUSION_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_NORMAL_CYCLE_DIFFUSION_H
 
+#include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
@@ -62,7 +63,7 @@ public:
   void diffuse_until(std::size_t steps)
   {
     if(done_ >= steps) return;
-    std::vector<Measure> next(measure_.size());
+    std::vector<Measure> next = large_array<Measure>(measure_.size());
     for(; done_ < steps; ++done_)
     {
       parallel_for<ConcurrencyTag>(measure_.size(), [&](std::size_t i)
@@ -109,21 +110,23 @@ private:
     const Index unset = std::numeric_limits<Index>::max();
     // the neighbours by vertex index (the targets of the halfedges leaving each vertex),
     // as compressed rows
-    std::vector<vertex_descriptor> vertex_of(nv);
+    std::vector<vertex_descriptor> vertex_of = large_array<vertex_descriptor>(nv);
     for(vertex_descriptor v : vertices(tm_)) vertex_of[get(vim_, v)] = v;
-    std::vector<Index> row(nv + 1, 0);
+    std::vector<Index> row = large_array<Index>(nv + 1, 0);
     for(halfedge_descriptor h : halfedges(tm_)) ++row[get(vim_, source(h, tm_)) + 1];
     for(std::size_t i = 0; i < nv; ++i) row[i + 1] += row[i];
-    std::vector<Index> by_index(row.back());
+    std::vector<Index> by_index = large_array<Index>(row.back());
     {
-      std::vector<Index> fill(row.begin(), row.end() - 1);
+      std::vector<Index> fill;
+      reserve_large(fill, nv);
+      fill.assign(row.begin(), row.end() - 1);
       for(halfedge_descriptor h : halfedges(tm_))
         by_index[fill[get(vim_, source(h, tm_))]++] = Index(get(vim_, target(h, tm_)));
     }
     // breadth-first positions; vertex_ doubles as the queue
-    position_.assign(nv, unset);
+    assign_large(position_, nv, unset);
     vertex_.clear();
-    vertex_.reserve(nv);
+    reserve_large(vertex_, nv);
     for(std::size_t seed = 0; seed < nv; ++seed)
     {
       if(position_[seed] != unset) continue;
@@ -140,10 +143,10 @@ private:
       }
     }
     // the rows in breadth-first order, renumbered
+    reserve_large(first_, nv + 1);
     first_.assign(1, 0);
-    first_.reserve(nv + 1);
     neighbor_.clear();
-    neighbor_.reserve(by_index.size());
+    reserve_large(neighbor_, by_index.size());
     for(std::size_t i = 0; i < nv; ++i)
     {
       const std::size_t v = get(vim_, vertex_[i]);
@@ -153,7 +156,7 @@ private:
     std::vector<Index>().swap(by_index);
     std::vector<Index>().swap(row);
     std::vector<vertex_descriptor>().swap(vertex_of);
-    measure_.assign(nv, Measure{});
+    assign_large(measure_, nv, Measure{});
     add_starting_measures();
   }
 
@@ -180,7 +183,7 @@ private:
   void add_starting_measures()
   {
     const auto fim = CGAL::get_initialized_face_index_map(tm_);
-    std::vector<Vec3> normal(num_faces(tm_)); // area-weighted (|n| = 2 area), by face index
+    std::vector<Vec3> normal = large_array<Vec3>(num_faces(tm_)); // area-weighted (|n| = 2 area), by face index
     for(face_descriptor f : faces(tm_))
     {
       const halfedge_descriptor h = halfedge(f, tm_);
