@@ -6,8 +6,8 @@ shared data (cadgen.py: its builders, meshing variants and ground-truth rule, cl
 surface the fillet operation did not make).
 
 Usage: /usr/bin/python3 scripts/make_sharp_parts.py CADGEN_DIR OUTDIR [NAME ...]
-  CADGEN_DIR: the folder of cadgen.py (e.g. ../shared/tools). Needs Debian's gmsh and
-  python3-gmsh."""
+  CADGEN_DIR: the folder of cadgen.py (e.g. ../shared/tools). Needs Debian's gmsh,
+  python3-gmsh and python3-numpy."""
 import os
 import sys
 
