@@ -14,6 +14,7 @@ add_executable(smpl_tests
   test_detect_creases.cpp
   test_creases_in_layout.cpp
   test_refine_tessellation.cpp
+  test_cell_geometry.cpp
   test_tool_input.cpp)
 # test_tool_input.cpp: the patch_layout tool's reading and repair
 target_include_directories(smpl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples/patch_layout)

@@ -53,3 +53,5 @@ CGAL_add_named_parameter(node_split_angle_t, node_split_angle, node_split_angle)
 // caller-provided face curvatures (face -> Principal_curvatures)
 CGAL_add_named_parameter(face_curvature_map_t, face_curvature_map, face_curvature_map)
 CGAL_add_named_parameter(target_edge_length_t, target_edge_length, target_edge_length)
+// cell geometry
+CGAL_add_named_parameter(fitting_tolerance_t, fitting_tolerance, fitting_tolerance)
