@@ -25,6 +25,7 @@
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 #include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/fit_cell_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/spatial_order.h>
@@ -121,6 +122,8 @@ struct Part
   std::vector<PL::Feature_curve<Mesh, K::FT>> curves;
   PL::Patch_layout<Mesh, K::FT> layout;
   Mesh work; // a copy of `mesh` for the stages that cut it
+  std::vector<std::size_t> cut_cell;       // per face of `work` once cut: its cell
+  std::vector<PL::Cell_type> cut_type;     // and that cell's type
   // the same part as a soup, and as a mesh built from the soup in spatial order
   std::vector<K::Point_3> soup_points, work_points;
   std::vector<std::array<std::size_t, 3>> soup_triangles, work_triangles;
@@ -397,6 +400,22 @@ int main(int argc, char** argv)
       PL::split_along_patch_layout(m, q.graph, q.layout, patch, type, source);
       benchmark::DoNotOptimize(m.number_of_faces());
     }, true, fresh_copy);
+    // the geometry of the cells of the cut mesh (the cut itself not timed)
+    register_stage("8_fit_cell_geometry", p, [](Part& q) {
+      const auto fim = get(boost::face_index, q.work);
+      const auto cells = PL::fit_cell_geometry(q.work, boost::make_iterator_property_map(q.cut_cell.begin(), fim),
+                                               boost::make_iterator_property_map(q.cut_type.begin(), fim), q.layout.cells.size());
+      benchmark::DoNotOptimize(cells.data());
+    }, true, [](Part& q) {
+      q.work = q.mesh;
+      auto patch = q.work.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+      auto type = q.work.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+      auto source = q.work.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
+      PL::split_along_patch_layout(q.work, q.graph, q.layout, patch, type, source);
+      q.cut_cell.assign(q.work.number_of_faces(), 0);
+      q.cut_type.assign(q.work.number_of_faces(), PL::Cell_type::FACE_PATCH);
+      for(auto f : q.work.faces()) { q.cut_cell[f.idx()] = patch[f]; q.cut_type[f.idx()] = type[f]; }
+    });
     register_stage("all_whole_pipeline", p, [](Part& q) { whole_pipeline<CGAL::Sequential_tag>(q.work); }, true, fresh_copy);
     // the same on the part stored in spatial order (sort_polygon_soup_spatially), and
     // the cost of that sort

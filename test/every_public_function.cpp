@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/detect_creases.h>
 #include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/fit_cell_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
@@ -80,6 +81,11 @@ int main(int argc, char** argv)
               << layout.number_of_cells(PL::Cell_type::FILLET) << " fillets, "
               << layout.number_of_cells(PL::Cell_type::NODE_PATCH) << " node patches; " << not_inserted
               << " curve pieces not inserted\n";
+    // what each cell is
+    const auto cells = PL::fit_cell_geometry(cut, patch, type, layout.cells.size(), CGAL::parameters::fitting_tolerance(0.01));
+    std::size_t planes = 0;
+    for(const PL::Cell_geometry<K>& c : cells) planes += c.surface == PL::Surface_type::PLANE ? 1 : 0;
+    std::cout << "cell geometry: " << planes << " of " << cells.size() << " cells planes\n";
 
     // a coarse tessellation and its refinement
     const bool coarse = PL::is_coarse_tessellation(mesh);

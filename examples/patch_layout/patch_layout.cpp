@@ -13,6 +13,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/detect_creases.h>
+#include <CGAL/Surface_mesh_patch_layout/fit_cell_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/label_faces.h>
 #include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
@@ -486,43 +487,59 @@ struct Mesh_size
   explicit Mesh_size(const Mesh& m) : vertices(m.number_of_vertices()), faces(m.number_of_faces()) {}
 };
 
-// The median of |k_max| over `faces` (0 if none).
-double median_abs_k_max(std::vector<face_descriptor> faces, const Face_curvature_map& k)
+typedef PL::Cell_geometry<K> Cell_geometry;
+
+// The geometry of every cell of the result mesh (its int face properties "f:patch" and
+// "f:patch_type" give each face's cell and type): the fitted surfaces, blend radii and
+// neighbours (see fit_cell_geometry()).
+std::vector<Cell_geometry> cell_geometry(const Mesh& result, const Layout& layout)
 {
-  if(faces.empty()) return 0;
-  std::vector<double> a;
-  a.reserve(faces.size());
-  for(face_descriptor f : faces) a.push_back(std::abs(get(k, f).k_max));
-  std::nth_element(a.begin(), a.begin() + std::ptrdiff_t(a.size() / 2), a.end());
-  return a[a.size() / 2];
+  const auto patch = tool::int_face_property(result, "f:patch");
+  const auto type = tool::int_face_property(result, "f:patch_type");
+  std::vector<std::size_t> cell(result.number_of_faces());
+  std::vector<PL::Cell_type> cell_type(result.number_of_faces());
+  for(face_descriptor f : result.faces())
+  {
+    cell[f.idx()] = std::size_t(patch[f]);
+    cell_type[f.idx()] = PL::Cell_type(type[f]);
+  }
+  const auto fim = get(boost::face_index, result);
+  return PL::fit_cell_geometry(result, boost::make_iterator_property_map(cell.begin(), fim),
+                               boost::make_iterator_property_map(cell_type.begin(), fim), layout.cells.size());
 }
 
-// The radius of every cell that has one, for the HTML report (NaN: none): of a fillet,
-// 1 / the median |k_max| of the faces along its feature edge (the middle of the blend);
-// of a face patch whose flat part is curved more than the flatness threshold (a curved
-// wall, a cylinder), 1 / the median |k_max| of that part.
-std::vector<double> cell_radii(const Mesh& mesh, const Feature_graph& g, const Layout& layout, const Face_curvature_map& k)
+// The radius of every cell that has one, for the HTML report (NaN: none): of a fillet or
+// node patch, its ball radius; of a cylinder, sphere or torus face patch, its radius.
+std::vector<double> cell_radii(const std::vector<Cell_geometry>& cells, const Layout& layout)
 {
-  std::vector<double> radius(layout.cells.size(), std::numeric_limits<double>::quiet_NaN());
-  for(std::size_t c = 0; c < layout.cells.size(); ++c)
+  std::vector<double> radius(cells.size(), std::numeric_limits<double>::quiet_NaN());
+  for(std::size_t c = 0; c < cells.size(); ++c)
   {
-    const auto& cell = layout.cells[c];
-    if(cell.type == PL::Cell_type::FILLET && cell.source < g.edges.size() && !g.edges[cell.source].crease)
-    {
-      std::vector<face_descriptor> along;
-      for(auto h : g.edges[cell.source].halfedges)
-        for(auto side : {h, mesh.opposite(h)})
-          if(!mesh.is_border(side)) along.push_back(mesh.face(side));
-      const double m = median_abs_k_max(along, k);
-      if(m > 0) radius[c] = 1 / m;
-    }
-    else if(cell.type == PL::Cell_type::FACE_PATCH && cell.source < g.regions.size())
-    {
-      const double m = median_abs_k_max(g.regions[cell.source].initial_faces, k);
-      if(m >= g.flatness_threshold && m > 0) radius[c] = 1 / m;
-    }
+    const Cell_geometry& g = cells[c];
+    if(layout.cells[c].type != PL::Cell_type::FACE_PATCH && g.blend_radius != 0) radius[c] = std::abs(g.blend_radius);
+    else if(g.surface == PL::Surface_type::CYLINDER || g.surface == PL::Surface_type::SPHERE || g.surface == PL::Surface_type::TORUS)
+      radius[c] = g.radius;
   }
   return radius;
+}
+
+// The distinct fillet radii: |blend_radius| of the fillets, sorted and grouped where each
+// is within 3 % of the one before; per group its mean and its number of fillets.
+std::vector<std::pair<double, std::size_t>> fillet_radius_clusters(const std::vector<Cell_geometry>& cells, const Layout& layout)
+{
+  std::vector<double> r;
+  for(std::size_t c = 0; c < cells.size(); ++c)
+    if(layout.cells[c].type == PL::Cell_type::FILLET && cells[c].blend_radius != 0) r.push_back(std::abs(cells[c].blend_radius));
+  std::sort(r.begin(), r.end());
+  std::vector<std::pair<double, std::size_t>> groups; // sum of the radii, then their mean; count
+  for(std::size_t i = 0; i < r.size(); ++i)
+  {
+    if(i == 0 || r[i] > 1.03 * r[i - 1]) groups.emplace_back(0., 0);
+    groups.back().first += r[i];
+    ++groups.back().second;
+  }
+  for(auto& g : groups) g.first /= double(g.second);
+  return groups;
 }
 
 // The tables of the HTML report: what the summary and the report's counts say.
@@ -577,12 +594,67 @@ std::vector<std::string> result_warnings(const Feature_graph& g, const Result_me
   return w;
 }
 
+const char* cell_type_name(PL::Cell_type t)
+{
+  return t == PL::Cell_type::FACE_PATCH ? "face_patch" : (t == PL::Cell_type::FILLET ? "fillet" : "node_patch");
+}
+
+// Every cell of the layout: what it stands for, its size, the surface fitted to it and,
+// for fillets and node patches, the radius of the blend; its neighbours (see the README).
+void write_cells(Json_writer& j, const Layout& layout, const std::vector<Cell_geometry>& cells)
+{
+  j.key("cells").begin_array();
+  for(std::size_t c = 0; c < layout.cells.size(); ++c)
+  {
+    const auto& cell = layout.cells[c];
+    const Cell_geometry& g = cells[c];
+    j.begin_object();
+    j.field("id", (unsigned long)c);
+    j.field("type", cell_type_name(cell.type));
+    j.field(cell.type == PL::Cell_type::FACE_PATCH ? "region" : (cell.type == PL::Cell_type::FILLET ? "edge" : "node"),
+            (unsigned long)cell.source);
+    j.field("faces", (unsigned long)g.number_of_faces);
+    j.field("area", g.area);
+    j.key("surface").begin_object();
+    j.field("type", PL::surface_type_name(g.surface));
+    j.key(g.surface == PL::Surface_type::CONE ? "apex" : (g.surface == PL::Surface_type::PLANE || g.surface == PL::Surface_type::FREE_FORM
+                                                             ? "point" : "centre"));
+    write_point(j, g.point);
+    j.key(g.surface == PL::Surface_type::PLANE || g.surface == PL::Surface_type::FREE_FORM ? "normal" : "axis");
+    j.begin_array().value(g.axis.x()).value(g.axis.y()).value(g.axis.z()).end_array();
+    if(g.surface == PL::Surface_type::CYLINDER || g.surface == PL::Surface_type::SPHERE) j.field("radius", g.radius);
+    if(g.surface == PL::Surface_type::TORUS) { j.field("major_radius", g.radius); j.field("minor_radius", g.minor_radius); }
+    if(g.surface == PL::Surface_type::CONE) j.field("half_angle_deg", g.half_angle * 180 / CGAL_PI);
+    j.field("rms_distance", g.rms_distance);
+    j.field("max_distance", g.max_distance);
+    j.end_object();
+    if(cell.type != PL::Cell_type::FACE_PATCH && g.blend_radius != 0)
+    {
+      j.field("radius", std::abs(g.blend_radius));
+      j.field("convex", g.blend_radius > 0);
+      j.field("radius_spread", g.blend_spread);
+    }
+    j.key("neighbors").begin_array();
+    for(const auto& n : g.neighbors)
+    {
+      j.begin_object();
+      j.field("cell", (unsigned long)n.first);
+      j.field("shared_length", n.second);
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+}
+
 // input: the mesh read (after its repairs); pipeline: the mesh the pipeline ran on (the
 // input or its refinement), both before the cut
 void write_report(const std::string& path, const Tool_options& o, const tool::Repairs& r, const Mesh_size& input,
                   bool refined, const Mesh_size& pipeline, double ball_radius, const Feature_graph_result& fg,
                   const std::vector<Feature_curve>& curves, const Layout& layout, const Curve_points& points,
-                  const Result_mesh& result, const std::vector<std::string>& warnings, const Stage_timer& timer)
+                  const Result_mesh& result, const std::vector<Cell_geometry>& cells, const std::vector<std::string>& warnings,
+                  const Stage_timer& timer)
 {
   std::ofstream os(path);
   if(!os) throw Input_error("cannot write '" + path + "'");
@@ -630,6 +702,7 @@ void write_report(const std::string& path, const Tool_options& o, const tool::Re
   for(const std::string& w : warnings) j.value(w);
   j.end_array();
   write_curves(j, fg.graph, curves, o.raw_feature_curves, layout, points);
+  write_cells(j, layout, cells);
   j.key("timings_s").begin_object();
   for(const auto& st : timer.stages()) j.field(st.first, st.second);
   j.field("total", timer.total());
@@ -656,10 +729,10 @@ int run(const Tool_options& o)
   const Layout layout = timer.run("patch_layout", [&] { return compute_layout(mesh, curv, fg, curves); });
   // what is needed of the uncut mesh, then its memory to the cut
   const Curve_points points = curve_points(mesh, fg.graph, curves, layout);
-  const std::vector<double> radius = o.html.empty() ? std::vector<double>() : cell_radii(mesh, fg.graph, layout, curv.face);
   if(!o.curvature_ply.empty()) timer.run("write", [&] { write_curvature_ply(o.curvature_ply, mesh, curv); });
   curv.release_arrays();
   const Result_mesh result = timer.run(o.no_cut ? "labelling" : "cutting", [&] { return make_result_mesh(input, refinement, fg, layout, !o.no_cut); });
+  const std::vector<Cell_geometry> cells = timer.run("cell_geometry", [&] { return cell_geometry(result.mesh, layout); });
 
   timer.run("write", [&] {
     write_ply(o.output_ply, result.mesh);
@@ -668,14 +741,14 @@ int run(const Tool_options& o)
   const std::vector<std::string> warnings = result_warnings(fg.graph, result);
   if(!o.html.empty())
     timer.run("write", [&] {
-      tool::write_html_report(o.html, o.input, result.mesh, tool::summarize_cells(result.mesh, radius),
+      tool::write_html_report(o.html, o.input, result.mesh, tool::summarize_cells(result.mesh, cell_radii(cells, layout)),
                               html_tables(o, input.repairs, input_size, refinement.refined, pipeline_size, curv.ball_radius,
                                           fg.graph, layout, result, warnings, timer));
     });
   // the report last, with the time of everything before it
   if(!o.report_json.empty())
     write_report(o.report_json, o, input.repairs, input_size, refinement.refined, pipeline_size, curv.ball_radius, fg, curves,
-                 layout, points, result, warnings, timer);
+                 layout, points, result, cells, warnings, timer);
   if(o.quiet) return 0;
 
   for(const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -699,7 +772,15 @@ int run(const Tool_options& o)
             << fg.graph.nodes.size() << " nodes (" << fg.graph.number_of_corners() << " corners)"
             << "\npatch layout: " << layout.number_of_cells(PL::Cell_type::FACE_PATCH) << " face patches, "
             << layout.number_of_cells(PL::Cell_type::FILLET) << " fillets, "
-            << layout.number_of_cells(PL::Cell_type::NODE_PATCH) << " node patches"
+            << layout.number_of_cells(PL::Cell_type::NODE_PATCH) << " node patches";
+  std::map<std::string, std::size_t> surfaces;
+  for(std::size_t c = 0; c < cells.size(); ++c)
+    if(layout.cells[c].type == PL::Cell_type::FACE_PATCH && cells[c].number_of_faces > 0) ++surfaces[PL::surface_type_name(cells[c].surface)];
+  std::cout << "\nface patches by surface:";
+  for(const auto& s : surfaces) std::cout << " " << s.second << " " << s.first;
+  std::cout << "\nfillet radii:";
+  for(const auto& g : fillet_radius_clusters(cells, layout)) std::cout << " " << g.first << " (" << g.second << ")";
+  std::cout
             << "\ntime: " << timer.total() << " s, peak memory " << std::lround(peak_memory_mb()) << " MB; wrote " << o.output_ply << "\n";
   return 0;
 }

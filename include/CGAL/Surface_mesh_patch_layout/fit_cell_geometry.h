@@ -190,16 +190,32 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
   const double tolerance = choose_parameter(get_parameter(np, internal_np::fitting_tolerance), 0.1 * h);
   check_range(where, "fitting_tolerance", tolerance, 0, std::numeric_limits<double>::max(), false, "the largest double");
 
-  // the faces of every cell
-  std::vector<std::vector<face_descriptor>> faces_of(number_of_cells);
+  // the faces of every cell, in one array by cell
+  std::vector<std::size_t> first(number_of_cells + 1, 0);
   for(face_descriptor f : faces(tm))
   {
     const std::size_t c = get(face_patch, f);
     if(c >= number_of_cells)
       throw Invalid_input(std::string(where) + ": a face's cell " + std::to_string(c) + " is not below number_of_cells (" +
                           std::to_string(number_of_cells) + ")");
-    faces_of[c].push_back(f);
+    ++first[c + 1];
   }
+  for(std::size_t c = 0; c < number_of_cells; ++c) first[c + 1] += first[c];
+  std::vector<face_descriptor> by_cell(first.back());
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for(face_descriptor f : faces(tm)) by_cell[fill[get(face_patch, f)]++] = f;
+  }
+  struct Faces_of_cell
+  {
+    const face_descriptor *b, *e;
+    const face_descriptor* begin() const { return b; }
+    const face_descriptor* end() const { return e; }
+    std::size_t size() const { return std::size_t(e - b); }
+    bool empty() const { return b == e; }
+    face_descriptor front() const { return *b; }
+  };
+  auto faces_of = [&](std::size_t c) { return Faces_of_cell{by_cell.data() + first[c], by_cell.data() + first[c + 1]}; };
   auto point = [&](vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
   auto to_point = [](const Vec3& p) { return typename GT::Point_3(p.x, p.y, p.z); };
   auto to_vector = [](const Vec3& v) { return typename GT::Vector_3(v.x, v.y, v.z); };
@@ -233,7 +249,7 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
   // the curvature radius across cell c, from the dihedral angles of its inner edges
   auto curvature_radius_of_cell = [&](std::size_t c) {
     std::vector<double> curvature;
-    for(face_descriptor fd : faces_of[c])
+    for(face_descriptor fd : faces_of(c))
       for(auto hd : halfedges_around_face(halfedge(fd, tm), tm))
       {
         const face_descriptor g = face(opposite(hd, tm), tm);
@@ -273,12 +289,18 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
       if(!cell.neighbors.empty() && cell.neighbors.back().first == n.first) cell.neighbors.back().second += n.second;
       else cell.neighbors.emplace_back(n.first, n.second);
     }
-    if(faces_of[c].empty()) continue;
+    if(faces_of(c).empty()) continue;
 
     Surface_samples s;
+    const std::size_t nf = faces_of(c).size();
+    for(auto* v : {&s.normal, &s.face_centroid}) v->reserve(nf);
+    s.face_area.reserve(nf);
+    // a disc of n faces has about n / 2 vertices, a strip up to n
+    for(auto* v : {&s.point, &s.point_normal}) v->reserve(nf + 2);
+    s.point_weight.reserve(nf + 2);
     std::vector<std::size_t> used;
     double area = 0;
-    for(face_descriptor f : faces_of[c])
+    for(face_descriptor f : faces_of(c))
     {
       const auto hf = halfedge(f, tm);
       const vertex_descriptor corner[3] = {source(hf, tm), target(hf, tm), target(next(hf, tm), tm)};
@@ -306,14 +328,17 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
       }
     }
     for(Vec3& n : s.point_normal) n = normalized(n);
-    cell.number_of_faces = faces_of[c].size();
+    cell.number_of_faces = faces_of(c).size();
     cell.area = area;
 
-    const Cell_type type = get(face_type, faces_of[c].front());
+    const Cell_type type = get(face_type, faces_of(c).front());
     const bool blend = type == Cell_type::FILLET || type == Cell_type::NODE_PATCH;
-    // the primitives, in order of their number of parameters; the torus where the cell is
-    // a blend or none of the others fits (its start is the spine of the blend)
-    Primitive_fit fits[5] = {fit_plane(s), fit_sphere(s), fit_cylinder(s), fit_cone(s), Primitive_fit()};
+    // the primitives, in order of their number of parameters, fitted to at most a few
+    // thousand of the cell's samples and measured on all; the torus where the cell is a
+    // blend that no cylinder or sphere fits closely, or where none of the others fits
+    // (its start is the spine of the blend)
+    const Surface_samples few = subsample(s, 4000);
+    Primitive_fit fits[5];
     const Surface_type types[5] = {Surface_type::PLANE, Surface_type::SPHERE, Surface_type::CYLINDER, Surface_type::CONE,
                                    Surface_type::TORUS};
     auto best_rms = [&]() {
@@ -322,18 +347,52 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
         if(f.valid) best = (std::min)(best, f.rms);
       return best;
     };
-    double signed_blend = 0, spread = 0;
-    if(blend || !(best_rms() <= tolerance))
+    // the first that fits within 1.1 times the best RMS, or a hundredth of an edge length
+    auto choose = [&](double best) {
+      if(!(best <= tolerance)) return -1;
+      for(int k = 0; k < 5; ++k)
+        if(fits[k].valid && fits[k].rms <= 1.1 * best + 0.01 * h) return k;
+      return -1;
+    };
+    // in turn, until one fits within a hundredth of an edge length: none after it can be
+    // chosen, and none before it can be with a better best
+    for(int k = 0; k < 4; ++k)
     {
-      const Surface_samples& spine_samples = inner_samples(s, used, c);
-      signed_blend = fit_blend_radius(spine_samples, curvature_radius_of_cell(c), spread);
-      if(signed_blend != 0) fits[4] = fit_torus(s, spine_of(spine_samples, signed_blend), signed_blend);
+      fits[k] = k == 0 ? fit_plane(few) : k == 1 ? fit_sphere(few) : k == 2 ? fit_cylinder(few) : fit_cone(few);
+      measure_on(s, fits[k]);
+      if(fits[k].valid && fits[k].rms <= 0.01 * h && choose(best_rms()) == k) break;
     }
-    const double best = best_rms();
-    int chosen = -1;
-    if(best <= tolerance)
-      for(int k = 0; k < 5 && chosen < 0; ++k)
-        if(fits[k].valid && fits[k].rms <= 1.1 * best + 0.01 * h) chosen = k;
+    const int simple = choose(best_rms());
+    const bool round = simple == 1 || simple == 2; // a sphere or a cylinder
+    // convex or concave: the vertex normals diverge or converge along the cell's edges
+    double divergence = 0;
+    for(face_descriptor fd : faces_of(c))
+      for(auto hd : halfedges_around_face(halfedge(fd, tm), tm))
+      {
+        const std::size_t a = slot[get(vim, source(hd, tm))], b = slot[get(vim, target(hd, tm))];
+        divergence += dot(s.point[b] - s.point[a], s.point_normal[b] - s.point_normal[a]);
+      }
+    const double sign = divergence >= 0 ? 1. : -1.;
+    double signed_blend = 0, spread = 0;
+    const Surface_samples* spine_samples = nullptr;
+    if(blend || simple < 0)
+      spine_samples = &inner_samples(s, used, c);
+    if(spine_samples && !(blend && round && fits[simple].rms <= 0.25 * tolerance))
+    {
+      const Surface_samples spine_few = subsample(*spine_samples, 4000);
+      signed_blend = fit_blend_radius(spine_few, curvature_radius_of_cell(c), sign, spread);
+      if(signed_blend != 0)
+      {
+        fits[4] = fit_torus(few, spine_of(spine_few, signed_blend), signed_blend);
+        measure_on(s, fits[4]);
+      }
+    }
+    else if(spine_samples)
+    {
+      signed_blend = sign * fits[simple].radius;
+      spread = spine_residual(*spine_samples, signed_blend);
+    }
+    const int chosen = choose(best_rms());
     const Primitive_fit& f = chosen >= 0 ? fits[chosen] : fits[0];
     cell.surface = chosen >= 0 ? types[chosen] : Surface_type::FREE_FORM;
     cell.point = to_point(chosen >= 0 || !fits[0].valid ? f.point : weighted_mean(s.point, s.point_weight));

@@ -50,6 +50,7 @@ struct Primitive_fit
   bool valid = false;
   Vec3 point, axis;
   double radius = 0, half_angle = 0, minor_radius = 0;
+  double cos_half_angle = 1, sin_half_angle = 0; // CONE
   double rms = std::numeric_limits<double>::infinity(), max = std::numeric_limits<double>::infinity();
 };
 
@@ -107,7 +108,7 @@ inline double cone_distance(const Primitive_fit& f, const Vec3& p)
   const Vec3 v = p - f.point;
   const double along = dot(v, f.axis), across = norm(v - f.axis * along);
   // distance to the nearer of the generatrix half-line and the apex
-  const double c = std::cos(f.half_angle), s = std::sin(f.half_angle);
+  const double c = f.cos_half_angle, s = f.sin_half_angle;
   const double t = along * c + across * s; // position along the generatrix
   return t >= 0 ? across * c - along * s : norm(v);
 }
@@ -116,7 +117,38 @@ inline double torus_distance(const Primitive_fit& f, const Vec3& p)
 {
   const Vec3 v = p - f.point;
   const double along = dot(v, f.axis), across = norm(v - f.axis * along);
-  return std::hypot(across - f.radius, along) - f.minor_radius;
+  return std::sqrt((across - f.radius) * (across - f.radius) + along * along) - f.minor_radius;
+}
+
+// At most about `n` of the vertices and of the faces of `s`, every k-th, their weights
+// scaled by k: the fits iterate over these, and measure the result on all of them
+// (measure_on()), so that a large cell costs one pass more than a small one.
+inline Surface_samples subsample(const Surface_samples& s, std::size_t n)
+{
+  const std::size_t kp = (s.point.size() + n - 1) / n, kf = (s.normal.size() + n - 1) / n;
+  if(kp <= 1 && kf <= 1) return s;
+  Surface_samples out;
+  for(std::size_t i = 0; i < s.point.size(); i += kp)
+  {
+    out.point.push_back(s.point[i]);
+    out.point_weight.push_back(s.point_weight[i] * double(kp));
+    out.point_normal.push_back(s.point_normal[i]);
+  }
+  for(std::size_t i = 0; i < s.normal.size(); i += kf)
+  {
+    out.normal.push_back(s.normal[i]);
+    out.face_area.push_back(s.face_area[i] * double(kf));
+    out.face_centroid.push_back(s.face_centroid[i]);
+  }
+  return out;
+}
+
+inline double distance_to(const Primitive_fit& f, const Vec3& p);
+
+// The RMS and largest distances of the points of `s` to the fitted surface.
+inline void measure_on(const Surface_samples& s, Primitive_fit& f)
+{
+  if(f.valid) measure_fit(s, f, [&](const Vec3& p) { return distance_to(f, p); });
 }
 
 // Least-squares plane of the faces (their area-weighted second moment, through the
@@ -140,9 +172,9 @@ inline Primitive_fit fit_plane(const Surface_samples& s)
 
 // The circle through 2D points (x, y) in the least-squares sense: the algebraic fit
 // x^2 + y^2 + D x + E y + F = 0 (Kasa), then Gauss-Newton steps on the geometric
-// distances. Returns false for collinear points.
+// distances (`steps` of them at most). Returns false for collinear points.
 inline bool fit_circle_2d(const std::vector<std::array<double, 2>>& q, const std::vector<double>& w,
-                          double& cx, double& cy, double& r)
+                          double& cx, double& cy, double& r, int steps = 10)
 {
   Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
@@ -160,7 +192,7 @@ inline bool fit_circle_2d(const std::vector<std::array<double, 2>>& q, const std
   const double r2 = cx * cx + cy * cy - x[2];
   if(!(r2 > 0) || !std::isfinite(r2)) return false;
   r = std::sqrt(r2);
-  for(int step = 0; step < 10; ++step)
+  for(int step = 0; step < steps; ++step)
   {
     Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
     Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
@@ -248,6 +280,8 @@ inline Primitive_fit fit_cone(const Surface_samples& s)
   }
   if(!(total > 0)) return f;
   f.half_angle = sum / total;
+  f.cos_half_angle = std::cos(f.half_angle);
+  f.sin_half_angle = std::sin(f.half_angle);
   measure_fit(s, f, [&](const Vec3& p) { return cone_distance(f, p); });
   return f;
 }
@@ -315,7 +349,9 @@ struct Spine
   double radius = 0;
 };
 
-inline Spine spine_of(const Surface_samples& s, double signed_r)
+// `refine`: the circle refined on the geometric distances (the search compares the
+// algebraic fits only).
+inline Spine spine_of(const Surface_samples& s, double signed_r, bool refine = true)
 {
   Spine spine;
   std::vector<Vec3> q(s.point.size());
@@ -333,14 +369,15 @@ inline Spine spine_of(const Surface_samples& s, double signed_r)
   const Vec3 u = normalized(vectors[2]), v = normalized(vectors[1]), n = normalized(vectors[0]);
   std::vector<std::array<double, 2>> p2(q.size());
   for(std::size_t i = 0; i < q.size(); ++i) p2[i] = {dot(q[i] - c, u), dot(q[i] - c, v)};
-  double cx, cy, r;
+  double cx = 0, cy = 0, r = 0;
   double circle = std::numeric_limits<double>::infinity();
-  if(fit_circle_2d(p2, s.point_weight, cx, cy, r))
+  if(fit_circle_2d(p2, s.point_weight, cx, cy, r, refine ? 10 : 0))
   {
     double sum = 0;
     for(std::size_t i = 0; i < q.size(); ++i)
     {
-      const double radial = std::hypot(p2[i][0] - cx, p2[i][1] - cy) - r, off = dot(q[i] - c, n);
+      const double dx = p2[i][0] - cx, dy = p2[i][1] - cy;
+      const double radial = std::sqrt(dx * dx + dy * dy) - r, off = dot(q[i] - c, n);
       sum += s.point_weight[i] * (radial * radial + off * off);
     }
     circle = std::sqrt(sum / total);
@@ -353,32 +390,40 @@ inline Spine spine_of(const Surface_samples& s, double signed_r)
   return spine;
 }
 
-inline double spine_residual(const Surface_samples& s, double signed_r) { return spine_of(s, signed_r).residual; }
+inline double spine_residual(const Surface_samples& s, double signed_r) { return spine_of(s, signed_r, false).residual; }
 
-// The radius of a blend of constant radius (see Spine): the signed radius (positive:
-// convex, the normals point away from the spine), and the RMS distance of the moved
-// vertices to their spine in `spread`.
-inline double fit_blend_radius(const Surface_samples& s, double r0, double& spread)
+// The radius of a blend of constant radius (see Spine) on the side `sign` (+1: convex, the
+// normals point away from the spine; -1: concave): the signed radius, and the RMS
+// distance of the moved vertices to their spine in `spread`.
+inline double fit_blend_radius(const Surface_samples& s, double r0, double sign, double& spread)
 {
   spread = std::numeric_limits<double>::infinity();
   if(s.point.size() < 4 || !(r0 > 0) || !std::isfinite(r0)) return 0;
-  double best_r = 0;
-  for(double sign : {1., -1.})
+  // golden-section search of log r over [r0 / 3, 3 r0], to a relative 1e-4
+  const double g = (std::sqrt(5.) - 1) / 2;
+  double lo = std::log(r0 / 3), hi = std::log(3 * r0);
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double f1 = spine_residual(s, sign * std::exp(x1)), f2 = spine_residual(s, sign * std::exp(x2));
+  while(hi - lo > 1e-4)
   {
-    // golden-section search of log r over [r0 / 3, 3 r0]
-    const double g = (std::sqrt(5.) - 1) / 2;
-    double lo = std::log(r0 / 3), hi = std::log(3 * r0);
-    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-    double f1 = spine_residual(s, sign * std::exp(x1)), f2 = spine_residual(s, sign * std::exp(x2));
-    for(int it = 0; it < 40 && hi - lo > 1e-6; ++it)
-    {
-      if(f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = spine_residual(s, sign * std::exp(x1)); }
-      else        { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = spine_residual(s, sign * std::exp(x2)); }
-    }
-    const double x = 0.5 * (lo + hi), fx = spine_residual(s, sign * std::exp(x));
-    if(fx < spread) { spread = fx; best_r = sign * std::exp(x); }
+    if(f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = spine_residual(s, sign * std::exp(x1)); }
+    else        { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = spine_residual(s, sign * std::exp(x2)); }
   }
-  return best_r;
+  const double r = sign * std::exp(0.5 * (lo + hi));
+  spread = spine_residual(s, r);
+  return r;
+}
+
+inline double distance_to(const Primitive_fit& f, const Vec3& p)
+{
+  switch(f.kind)
+  {
+    case Fitted_kind::PLANE: return plane_distance(f, p);
+    case Fitted_kind::CYLINDER: return cylinder_distance(f, p);
+    case Fitted_kind::CONE: return cone_distance(f, p);
+    case Fitted_kind::SPHERE: return sphere_distance(f, p);
+    default: return torus_distance(f, p);
+  }
 }
 
 // Torus: Gauss-Newton steps on the geometric distances of the vertices (7 parameters:
