@@ -42,3 +42,11 @@ foreach(example curvatures_only feature_graph_only layout_from_user_graph whole_
   target_compile_definitions(${example} PRIVATE SMPL_EXAMPLE_MESH="${PROJECT_SOURCE_DIR}/data/demo_box.off")
   target_compile_options(${example} PRIVATE ${SMPL_USER_WARNINGS})
 endforeach()
+
+# What each cell is (fit_cell_geometry() needs Eigen)
+if(SMPL_LINKED_EIGEN)
+  add_executable(fillet_radii Surface_mesh_patch_layout/fillet_radii.cpp)
+  target_link_libraries(fillet_radii PRIVATE CGAL::Surface_mesh_patch_layout)
+  target_compile_definitions(fillet_radii PRIVATE SMPL_EXAMPLE_MESH="${PROJECT_SOURCE_DIR}/data/demo_box.off")
+  target_compile_options(fillet_radii PRIVATE ${SMPL_USER_WARNINGS})
+endif()

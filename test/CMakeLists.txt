@@ -68,6 +68,13 @@ if(SMPL_BUILD_EXAMPLES AND NOT SMPL_SANITIZE)
   add_test(NAME example_layout_from_user_graph COMMAND layout_from_user_graph ${PROJECT_SOURCE_DIR}/data/demo_box.off)
   set_tests_properties(example_layout_from_user_graph PROPERTIES PASS_REGULAR_EXPRESSION
     "user graph: 6 regions, 12 edges, 8 nodes.*6 face patches, 12 fillets, 8 node patches.* 0 curve pieces not inserted")
+  if(SMPL_LINKED_EIGEN)
+    # every fillet of demo_box: radius 0.3 (within 1 %), convex, between two planes
+    add_test(NAME example_fillet_radii COMMAND fillet_radii WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(example_fillet_radii PROPERTIES
+      PASS_REGULAR_EXPRESSION "fillet [0-9]+: radius 0\\.(29[7-9]|30[0-3])[0-9]* \\(convex\\), joins face patch [0-9]+ \\(plane\\) face patch [0-9]+ \\(plane\\)\n"
+      FAIL_REGULAR_EXPRESSION "concave|free-form|cylinder\\)|torus|sphere|cone|radius 0\\.(2[0-8]|29[0-6]|30[4-9]|3[1-9])|joins\n|joins face patch [0-9]+ \\(plane\\)\n")
+  endif()
 endif()
 
 # A project of a CGAL user's consumes the package: from an install prefix with
