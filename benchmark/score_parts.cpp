@@ -3,7 +3,8 @@
 //
 // Quality against B-rep ground truth, one row per part and method:
 //
-//   score_parts FOLDER [--no-peers] [--details] [--tau X] [--refine]   (parts NAME.off with NAME.gt, as made by scripts/make_parts.py)
+//   score_parts FOLDER [--no-peers] [--details] [--tau X] [--refine] [--geometry BREP_FOLDER]
+//   (parts NAME.off with NAME.gt, as made by scripts/make_parts.py)
 //
 // --tau: our flatness threshold for every part instead of the default (to explore parts
 // whose primary surfaces are not all planes). --refine: ours on every part refined first
@@ -11,6 +12,13 @@
 // --details: after each part's row of ours, the mean best IoU of the B-rep surfaces of each
 // class, and one line per surface not matched (best IoU at most 0.8): its id, class, best
 // IoU and centroid, to find it in a picture.
+// --geometry: after each part's row of ours, the geometry fit_cell_geometry() gives its
+// cells against that of the B-rep surfaces they matched, read from BREP_FOLDER/NAME.brep
+// (scripts/brep_geometry.py): the face patches of the B-rep's surface type and the largest
+// errors of their normals, radii and cone angles; the median and largest relative error of
+// the constant fillet radii; of variable-radius fillets the larger error of their two end
+// radii; the B-rep adjacencies between matched surfaces that are neighbours in the layout,
+// and the neighbours that are no B-rep adjacency.
 //
 // Methods: our patch layout (defaults, mesh cut along the layout; a coarse tessellation refined first, as the tool does), and the CGAL peers
 // scored the same way as patch partitions (benchmark/peers.h): VSA with as many proxies as
@@ -26,6 +34,7 @@
 // (no file I/O). Faces of class 4 (blends cut open by the border) are not scored.
 
 #include "brep_scoring.h"
+#include "cell_geometry_score.h"
 #include "peers.h"
 
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
@@ -151,7 +160,27 @@ void print_unmatched(const Part& p, const scoring::Partition_score& s)
   }
 }
 
-void score_ours(const std::string& name, const Part& p, bool details, double tau, bool refine)
+void print_geometry(const Part& p, const scoring::Partition_score& s, const Mesh& m, std::size_t number_of_cells,
+                    const std::string& brep_path)
+{
+  const auto brep = scoring::read_brep(brep_path);
+  if(brep.empty()) { std::printf("    geometry: cannot read %s\n", brep_path.c_str()); return; }
+  const auto patch = m.property_map<face_descriptor, std::size_t>("f:patch").first;
+  const auto type = m.property_map<face_descriptor, PL::Cell_type>("f:type").first;
+  const auto cells = PL::fit_cell_geometry(m, patch, type, number_of_cells);
+  const auto g = scoring::score_cell_geometry(p.mesh, p.surface, p.cls, s.match, cells, brep);
+  auto pct = [](double x) { return 100 * x; };
+  const double worst_fillet = g.fillet_radius.empty() ? 0 : *std::max_element(g.fillet_radius.begin(), g.fillet_radius.end());
+  const double worst_end = g.end_radius.empty() ? 0 : *std::max_element(g.end_radius.begin(), g.end_radius.end());
+  std::printf("    geometry: face types %zu/%zu (errors: %zu plane normals %.3f deg, %zu cylinder and sphere radii %.2f %%, "
+              "%zu cone angles %.3f deg); %zu fillet radii median %.2f %% max %.2f %%; %zu variable fillets' end radii max %.2f %% "
+              "(median %.2f %%); adjacency %zu/%zu, %zu extra\n",
+              g.faces_typed, g.faces, g.planes, g.plane_normal_deg, g.rounds, pct(g.round_radius), g.cones, g.cone_half_angle_deg,
+              g.fillet_radius.size(), pct(scoring::median(g.fillet_radius)), pct(worst_fillet), g.end_radius.size(), pct(worst_end),
+              pct(scoring::median(g.end_radius)), g.adjacent_found, g.adjacent, g.extra);
+}
+
+void score_ours(const std::string& name, const Part& p, bool details, double tau, bool refine, const std::string& brep_path)
 {
   const auto start = std::chrono::steady_clock::now();
   // a coarse tessellation is refined first, as the tool does; input_of: per refined face, the face of the part
@@ -184,6 +213,7 @@ void score_ours(const std::string& name, const Part& p, bool details, double tau
   const auto s = scoring::score_partition(p.mesh, m, source_of, p.surface, p.cls, patch_of, &type_of);
   print_row(name, "patch layout", p, std::to_string(cells[0]) + "/" + std::to_string(cells[1]) + "/" + std::to_string(cells[2]), s, seconds);
   if(details) print_unmatched(p, s);
+  if(!brep_path.empty()) print_geometry(p, s, m, layout.cells.size(), brep_path);
 }
 
 void score_peer(const std::string& name, const char* method, const Part& p, const std::vector<std::size_t>& label, double seconds)
@@ -201,17 +231,19 @@ int main(int argc, char** argv)
 {
   bool peers = true, details = false, refine = false;
   double tau = 0; // 0: the default flatness threshold
+  std::string brep_folder;
   for(int i = 2; i < argc; ++i)
   {
     if(std::strcmp(argv[i], "--no-peers") == 0) peers = false;
     else if(std::strcmp(argv[i], "--details") == 0) details = true;
     else if(std::strcmp(argv[i], "--refine") == 0) refine = true;
+    else if(std::strcmp(argv[i], "--geometry") == 0 && i + 1 < argc) brep_folder = argv[++i];
     else if(std::strcmp(argv[i], "--tau") == 0 && i + 1 < argc && (tau = std::atof(argv[i + 1])) > 0) ++i;
     else argc = 0;
   }
   if(argc < 2 || argv[1][0] == '-')
   {
-    std::cerr << "usage: score_parts FOLDER [--no-peers] [--details] [--tau X] [--refine]\n";
+    std::cerr << "usage: score_parts FOLDER [--no-peers] [--details] [--tau X] [--refine] [--geometry BREP_FOLDER]\n";
     return 2;
   }
   std::error_code error;
@@ -232,7 +264,7 @@ int main(int argc, char** argv)
   {
     Part p;
     if(!load(std::string(argv[1]) + "/" + n, p)) { std::printf("| %s | cannot read the part or its ground truth |\n", n.c_str()); status = 1; continue; }
-    try { score_ours(n, p, details, tau, refine); }
+    try { score_ours(n, p, details, tau, refine, brep_folder.empty() ? std::string() : brep_folder + "/" + n + ".brep"); }
     catch(const std::exception& e) { std::printf("| %s | patch layout | error: %s |\n", n.c_str(), e.what()); status = 1; }
     if(!peers) continue;
     const double h = scoring::mean_edge_length(p.mesh);

@@ -72,8 +72,8 @@ if(SMPL_BUILD_EXAMPLES AND NOT SMPL_SANITIZE)
     # every fillet of demo_box: radius 0.3 (within 1 %), convex, between two planes
     add_test(NAME example_fillet_radii COMMAND fillet_radii WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(example_fillet_radii PROPERTIES
-      PASS_REGULAR_EXPRESSION "fillet [0-9]+: radius 0\\.(29[7-9]|30[0-3])[0-9]* \\(convex\\), joins face patch [0-9]+ \\(plane\\) face patch [0-9]+ \\(plane\\)\n"
-      FAIL_REGULAR_EXPRESSION "concave|free-form|cylinder\\)|torus|sphere|cone|radius 0\\.(2[0-8]|29[0-6]|30[4-9]|3[1-9])|joins\n|joins face patch [0-9]+ \\(plane\\)\n")
+      PASS_REGULAR_EXPRESSION "fillet [0-9]+: radius 0\\.(29[7-9]|30[0-3])[0-9]* \\(convex\\), length [0-9.]+, joins face patch [0-9]+ \\(plane\\) face patch [0-9]+ \\(plane\\)\n"
+      FAIL_REGULAR_EXPRESSION "concave|free-form|cylinder\\)|torus|sphere|cone|radius 0\\.(2[0-8]|29[0-6]|30[4-9]|3[1-9])|joins\n|joins face patch [0-9]+ \\(plane\\)\n|crease")
   endif()
 endif()
 

@@ -39,6 +39,7 @@ struct Partition_score
   std::size_t planes = 0, matched_planes = 0; // the same for the planes (class 0) alone
   double mean_distance = 0, p95_distance = 0; // of patch boundaries to B-rep boundaries, in mean edge lengths
   std::map<int, std::pair<int, double>> best_iou; // per B-rep surface: its class and the IoU of the patch nearest to it
+  std::map<int, std::size_t> match; // per B-rep surface matched one to one: its patch
 };
 
 // Segments between faces of different labels (no border edges).
@@ -110,6 +111,7 @@ inline Partition_score score_partition(const Mesh& input, const Mesh& m, const s
       if(it->second / (sa.second + pa.second - it->second) > 0.8 && used.insert(pa.first).second)
       {
         ++s.matched;
+        s.match[sa.first] = pa.first;
         if(plane) ++s.matched_planes;
         break;
       }

@@ -14,13 +14,17 @@
 #include <CGAL/Surface_mesh_patch_layout/fit_cell_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace {
@@ -273,7 +277,7 @@ TEST(CellGeometry, LayoutCellsOfABoxAndTheirNeighbours)
     EXPECT_NEAR(g.blend_radius, 0.4, 0.008) << i;
     std::vector<std::size_t> faces;
     for(const auto& n : g.neighbors)
-      if(run.layout.cells[n.first].type == PL::Cell_type::FACE_PATCH) faces.push_back(n.first);
+      if(run.layout.cells[n.cell].type == PL::Cell_type::FACE_PATCH) faces.push_back(n.cell);
     ASSERT_EQ(faces.size(), 2u) << "fillet " << i;
     const K::Vector_3 n0 = cells[faces[0]].axis, n1 = cells[faces[1]].axis;
     EXPECT_NEAR(angle_deg(n0, n1), 90, 0.2);
@@ -283,7 +287,7 @@ TEST(CellGeometry, LayoutCellsOfABoxAndTheirNeighbours)
     for(std::size_t f : faces)
     {
       const auto& back = cells[f].neighbors;
-      EXPECT_TRUE(std::any_of(back.begin(), back.end(), [&](const std::pair<std::size_t, double>& x) { return x.first == i; }));
+      EXPECT_TRUE(std::any_of(back.begin(), back.end(), [&](const PL::Cell_neighbor<double>& x) { return x.cell == i; }));
     }
   }
   EXPECT_EQ(fillets, 12u);
@@ -310,3 +314,186 @@ TEST(CellGeometry, RefusesLabelsBeyondTheCellsAndABadTolerance)
 }
 
 } // namespace
+
+namespace {
+
+// The B-rep surfaces of a shipped part as scripts/brep_geometry.py read them from its
+// B-rep model (data/NAME.brep): per surface id, its type, radius and end radii.
+struct Brep_surface
+{
+  std::string kind;
+  double radius = 0, end_radius[2] = {0, 0};
+};
+
+std::map<int, Brep_surface> read_brep(const std::string& name)
+{
+  std::map<int, Brep_surface> out;
+  std::ifstream is(std::string(SMPL_TEST_DATA_DIR) + "/" + name + ".brep");
+  int id, cls;
+  double x, y, z, half_angle;
+  Brep_surface b;
+  while(is >> id >> cls >> b.kind >> b.radius >> b.end_radius[0] >> b.end_radius[1] >> x >> y >> z >> half_angle) out[id] = b;
+  return out;
+}
+
+// A part cut along its layout, its cells fitted, and per cell the B-rep surface that
+// covers most of its area.
+struct Fitted_layout
+{
+  cad::Part part;
+  cad::Pipeline_run run;
+  Mesh cut;
+  std::vector<Geometry> cells;
+  std::vector<int> surface_of_cell;
+};
+
+Fitted_layout fitted_layout(const std::string& name)
+{
+  Fitted_layout f;
+  f.part = cad::load(name);
+  f.run = cad::layout_of(f.part.mesh);
+  f.cut = f.part.mesh;
+  auto patch = f.cut.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+  auto type = f.cut.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+  auto source = f.cut.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
+  EXPECT_EQ(PL::split_along_patch_layout(f.cut, f.run.graph, f.run.layout, patch, type, source), 0u);
+  f.cells = PL::fit_cell_geometry(f.cut, patch, type, f.run.layout.cells.size());
+  std::vector<std::map<int, double>> area(f.cells.size());
+  for(auto fd : f.cut.faces())
+    area[patch[fd]][f.part.surface[source[fd]]] += CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(fd, f.cut));
+  for(const auto& a : area)
+    f.surface_of_cell.push_back(a.empty() ? -1 : std::max_element(a.begin(), a.end(), [](const auto& x, const auto& y) {
+                                                    return x.second < y.second; })->first);
+  return f;
+}
+
+} // namespace
+
+TEST(CellGeometry, TopologyOfTheBoxAsItsBrep)
+{
+  // a box 4 x 3 x 2 with every edge filleted at radius 0.4: every face patch is bounded by
+  // four fillets, every fillet by face patch, node patch, face patch, node patch, every
+  // node patch by three fillets (face patches and corner blends touch at points); the
+  // fillets run along the box's edges (their spines at 0.4 from two of its faces), 3.2,
+  // 2.2 or 1.2 long between the corner blends
+  const Fitted_layout f = fitted_layout("small_box");
+  const double r = 0.4, size[3] = {4, 3, 2};
+  std::size_t fillets = 0;
+  for(std::size_t c = 0; c < f.cells.size(); ++c)
+  {
+    const Geometry& g = f.cells[c];
+    ASSERT_EQ(g.boundary.size(), 1u) << "cell " << c << ": a disc";
+    const auto& loop = g.boundary.front();
+    const std::size_t runs = g.type == PL::Cell_type::FACE_PATCH ? 4 : g.type == PL::Cell_type::FILLET ? 4 : 3;
+    ASSERT_EQ(loop.size(), runs) << "cell " << c;
+    for(std::size_t k = 0; k < runs; ++k)
+    {
+      const PL::Cell_type here = f.cells[loop[k].cell].type, after = f.cells[loop[(k + 1) % runs].cell].type;
+      if(g.type == PL::Cell_type::FILLET) EXPECT_NE(here, after) << "fillet " << c << ": face and node patches in turn";
+      else EXPECT_EQ(here, PL::Cell_type::FILLET) << "cell " << c;
+    }
+    if(g.type != PL::Cell_type::FILLET) continue;
+    ++fillets;
+    for(std::size_t face : g.joined_faces)
+    {
+      ASSERT_NE(face, Geometry::no_cell);
+      EXPECT_EQ(f.cells[face].type, PL::Cell_type::FACE_PATCH);
+    }
+    // the fillet is tangent to the faces it joins, up to the turn of the faces beside the
+    // cut (a face turns by an edge over the radius, 14 degrees here), far from a crease
+    for(const auto& n : g.neighbors)
+      if(n.cell == g.joined_faces[0] || n.cell == g.joined_faces[1]) EXPECT_LT(std::abs(n.angle), 25 * M_PI / 180) << c;
+    const double length = g.spine_length;
+    EXPECT_TRUE(std::abs(length - 3.2) < 0.064 || std::abs(length - 2.2) < 0.044 || std::abs(length - 1.2) < 0.024)
+        << "fillet " << c << " is " << length << " long";
+    ASSERT_GE(g.spine.size(), 3u);
+    for(const K::Point_3& p : g.spine)
+    {
+      int at_radius = 0;
+      for(int a = 0; a < 3; ++a)
+        if(std::abs(p[a] - r) < 0.01 || std::abs(p[a] - (size[a] - r)) < 0.01) ++at_radius;
+      EXPECT_GE(at_radius, 2) << "fillet " << c << ": a spine point off the edge's axis";
+    }
+    EXPECT_NEAR(g.end_radii[0], r, 0.02 * r) << c;
+    EXPECT_NEAR(g.end_radii[1], r, 0.02 * r) << c;
+    EXPECT_NEAR(g.radius_range[0], r, 0.02 * r) << c;
+    EXPECT_NEAR(g.radius_range[1], r, 0.02 * r) << c;
+  }
+  EXPECT_EQ(fillets, 12u);
+
+  // the neighbours are the B-rep's adjacencies: surfaces sharing mesh edges (beyond a
+  // point contact of an edge or so)
+  std::map<std::pair<int, int>, double> shared;
+  const double h = 0.1; // the part's mesh size
+  for(auto e : f.part.mesh.edges())
+  {
+    const auto hd = f.part.mesh.halfedge(e);
+    const int a = f.part.surface[std::size_t(f.part.mesh.face(hd))], b = f.part.surface[std::size_t(f.part.mesh.face(f.part.mesh.opposite(hd)))];
+    if(a != b) shared[std::minmax(a, b)] += std::sqrt(CGAL::to_double(CGAL::squared_distance(f.part.mesh.point(f.part.mesh.source(hd)),
+                                                                                            f.part.mesh.point(f.part.mesh.target(hd)))));
+  }
+  for(std::size_t c = 0; c < f.cells.size(); ++c)
+    for(std::size_t d = c + 1; d < f.cells.size(); ++d)
+    {
+      double length = 0;
+      for(const auto& n : f.cells[c].neighbors)
+        if(n.cell == d) length = n.length;
+      const auto it = shared.find(std::minmax(f.surface_of_cell[c], f.surface_of_cell[d]));
+      const double brep = it == shared.end() ? 0. : it->second;
+      if(brep > 1.5 * h) EXPECT_GT(length, 0) << "cells " << c << " and " << d << " are B-rep neighbours";
+      if(length > 1.5 * h) EXPECT_GT(brep, 0) << "cells " << c << " and " << d << " are no B-rep neighbours";
+    }
+}
+
+TEST(CellGeometry, CreasesOfTheSharpBox)
+{
+  // a box 4 x 3 x 2 with sharp edges: every face patch meets four others at convex right
+  // angles along the box's edges
+  const Fitted_layout f = fitted_layout("small_sharp_box");
+  ASSERT_EQ(f.cells.size(), 6u);
+  std::multiset<long> lengths;
+  for(std::size_t c = 0; c < f.cells.size(); ++c)
+  {
+    EXPECT_EQ(f.cells[c].surface, PL::Surface_type::PLANE);
+    ASSERT_EQ(f.cells[c].neighbors.size(), 4u) << c;
+    for(const auto& n : f.cells[c].neighbors)
+    {
+      EXPECT_NEAR(n.angle, M_PI / 2, M_PI / 180) << "crease " << c << "-" << n.cell;
+      if(c < n.cell) lengths.insert(std::lround(10 * n.length));
+    }
+  }
+  EXPECT_EQ(lengths, (std::multiset<long>{20, 20, 20, 20, 30, 30, 30, 30, 40, 40, 40, 40}));
+}
+
+TEST(CellGeometry, EndRadiiOfVariableRadiusFillets)
+{
+  // a plate whose every third edge has a fillet whose radius varies from 0.1 to 0.35
+  // (scripts/make_parts.py); the B-rep radii at both ends of each fillet surface, and
+  // those of the constant ones, from its B-rep model (data/fine_tapered.brep)
+  const auto brep = read_brep("fine_tapered");
+  ASSERT_FALSE(brep.empty());
+  const Fitted_layout f = fitted_layout("fine_tapered");
+  std::size_t variable = 0, constant = 0;
+  for(std::size_t c = 0; c < f.cells.size(); ++c)
+  {
+    const Geometry& g = f.cells[c];
+    const auto b = brep.find(f.surface_of_cell[c]);
+    if(g.type != PL::Cell_type::FILLET || b == brep.end()) continue;
+    const double e0 = b->second.end_radius[0], e1 = b->second.end_radius[1];
+    if(std::abs(e0 - e1) < 0.05 * std::max(e0, e1))
+    {
+      ++constant;
+      EXPECT_NEAR(std::abs(g.blend_radius), b->second.radius, 0.02 * b->second.radius) << c;
+      continue;
+    }
+    ++variable;
+    // the spine may run either way along the surface
+    const double a0 = std::abs(g.end_radii[0]), a1 = std::abs(g.end_radii[1]);
+    const bool same = std::abs(a0 - e0) + std::abs(a1 - e1) < std::abs(a0 - e1) + std::abs(a1 - e0);
+    EXPECT_NEAR(a0, same ? e0 : e1, 0.06 * (same ? e0 : e1)) << "fillet " << c;
+    EXPECT_NEAR(a1, same ? e1 : e0, 0.06 * (same ? e1 : e0)) << "fillet " << c;
+    EXPECT_LE(std::abs(g.radius_range[0]), std::abs(g.radius_range[1]));
+  }
+  EXPECT_EQ(variable, 4u);
+  EXPECT_EQ(constant, 8u);
+}

@@ -1,6 +1,7 @@
 // The cells of a part as a reverse-engineering step reads them: the layout cut into the
-// mesh, a surface fitted to every cell, then for every fillet its radius and the two
-// face patches it joins, as a B-rep would list its blends.
+// mesh, a surface fitted to every cell, then for every fillet its radius, its length and
+// the two face patches it joins, and for every crease its two face patches, length and
+// angle, as a B-rep would list its blends and edges.
 //   fillet_radii [MESH]
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
@@ -51,13 +52,17 @@ int main(int argc, char** argv)
       if(layout.cells[c].type != PL::Cell_type::FILLET) continue;
       const PL::Cell_geometry<K>& fillet = cells[c];
       std::cout << "fillet " << c << ": radius " << std::abs(fillet.blend_radius)
-                << (fillet.blend_radius > 0 ? " (convex)" : " (concave)") << ", joins";
-      // its neighbours are face patches and node patches: the face patches are the faces it joins
-      for(const auto& n : fillet.neighbors)
-        if(layout.cells[n.first].type == PL::Cell_type::FACE_PATCH)
-          std::cout << " face patch " << n.first << " (" << PL::surface_type_name(cells[n.first].surface) << ")";
+                << (fillet.blend_radius > 0 ? " (convex)" : " (concave)") << ", length " << fillet.spine_length << ", joins";
+      for(std::size_t f : fillet.joined_faces)
+        if(f != PL::Cell_geometry<K>::no_cell) std::cout << " face patch " << f << " (" << PL::surface_type_name(cells[f].surface) << ")";
       std::cout << "\n";
     }
+    // the creases: face patches beside each other (each pair once)
+    for(std::size_t c = 0; c < cells.size(); ++c)
+      for(const auto& n : cells[c].neighbors)
+        if(cells[c].type == PL::Cell_type::FACE_PATCH && cells[n.cell].type == PL::Cell_type::FACE_PATCH && c < n.cell)
+          std::cout << "crease between face patches " << c << " and " << n.cell << ": length " << n.length << ", angle "
+                    << n.angle * 180 / CGAL_PI << " degrees\n";
   }
   catch(const PL::Invalid_input& e)
   {

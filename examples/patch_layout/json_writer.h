@@ -34,6 +34,7 @@ public:
   Json_writer& value(const std::string& s) { value_prefix(); write_string(s); return *this; }
   Json_writer& value(const char* s) { return value(std::string(s)); }
   Json_writer& value(bool b) { value_prefix(); os_ << (b ? "true" : "false"); return *this; }
+  Json_writer& null_value() { value_prefix(); os_ << "null"; return *this; }
   Json_writer& value(double d)
   {
     value_prefix();

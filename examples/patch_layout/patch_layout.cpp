@@ -628,23 +628,75 @@ void write_cells(Json_writer& j, const Layout& layout, const std::vector<Cell_ge
     j.field("rms_distance", g.rms_distance);
     j.field("max_distance", g.max_distance);
     j.end_object();
+    if(cell.type == PL::Cell_type::FACE_PATCH)
+    {
+      j.field("outlier_share", g.outlier_share);
+      j.field("inlier_rms_distance", g.inlier_rms_distance);
+    }
     if(cell.type != PL::Cell_type::FACE_PATCH && g.blend_radius != 0)
     {
       j.field("radius", std::abs(g.blend_radius));
       j.field("convex", g.blend_radius > 0);
       j.field("radius_spread", g.blend_spread);
     }
+    if(cell.type == PL::Cell_type::FILLET)
+    {
+      // the two face patches it joins (null: fewer than two), its spine and radius along it
+      j.key("joins").begin_array();
+      for(std::size_t f : g.joined_faces)
+        if(f == Cell_geometry::no_cell) j.null_value(); else j.value((unsigned long)f);
+      j.end_array();
+      if(!g.spine.empty())
+      {
+        j.field("length", g.spine_length);
+        j.key("end_radii").begin_array().value(std::abs(g.end_radii[0])).value(std::abs(g.end_radii[1])).end_array();
+        j.key("radius_range").begin_array().value(std::abs(g.radius_range[0])).value(std::abs(g.radius_range[1])).end_array();
+        j.key("spine").begin_array();
+        for(const auto& p : g.spine) write_point(j, p);
+        j.end_array();
+      }
+    }
+    // the boundary loops, the neighbours in order around the cell (null: the mesh border)
+    j.key("boundary").begin_array();
+    for(const auto& loop : g.boundary)
+    {
+      j.begin_array();
+      for(const auto& run : loop)
+      {
+        j.begin_object();
+        j.key("cell");
+        if(run.cell == Cell_geometry::no_cell) j.null_value(); else j.value((unsigned long)run.cell);
+        j.field("length", run.length);
+        j.end_object();
+      }
+      j.end_array();
+    }
+    j.end_array();
     j.key("neighbors").begin_array();
     for(const auto& n : g.neighbors)
     {
       j.begin_object();
-      j.field("cell", (unsigned long)n.first);
-      j.field("shared_length", n.second);
+      j.field("cell", (unsigned long)n.cell);
+      j.field("shared_length", n.length);
+      j.field("angle_deg", n.angle * 180 / CGAL_PI);
       j.end_object();
     }
     j.end_array();
     j.end_object();
   }
+  j.end_array();
+  // the creases: pairs of face patches that are neighbours
+  j.key("creases").begin_array();
+  for(std::size_t c = 0; c < cells.size(); ++c)
+    for(const auto& n : cells[c].neighbors)
+      if(c < n.cell && layout.cells[c].type == PL::Cell_type::FACE_PATCH && layout.cells[n.cell].type == PL::Cell_type::FACE_PATCH)
+      {
+        j.begin_object();
+        j.key("faces").begin_array().value((unsigned long)c).value((unsigned long)n.cell).end_array();
+        j.field("length", n.length);
+        j.field("angle_deg", n.angle * 180 / CGAL_PI);
+        j.end_object();
+      }
   j.end_array();
 }
 

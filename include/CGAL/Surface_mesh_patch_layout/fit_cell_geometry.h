@@ -9,6 +9,8 @@
 
 #include <CGAL/Surface_mesh_patch_layout/Patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/cell_boundaries.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/fillet_spine.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parameter_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/surface_fits.h>
@@ -20,6 +22,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -55,10 +58,40 @@ inline const char* surface_type_name(Surface_type t)
   }
 }
 
+/// \ingroup PkgSurfaceMeshPatchLayoutRef
+/// A cell beside another one (see `Cell_geometry::neighbors`).
+template <class FT>
+struct Cell_neighbor
+{
+  std::size_t cell = std::size_t(-1); ///< its index
+  FT length = 0; ///< the length of the boundary the two share
+  /// The mean dihedral angle across that boundary (weighted by edge length), in radians:
+  /// the angle between the normals of the faces on its two sides, positive where the
+  /// surface is convex there (the normals turn away from each other), negative where it is
+  /// concave. About 0 where a fillet meets the faces it is tangent to; between two face
+  /// patches, the angle of the crease they meet at.
+  FT angle = 0;
+};
+
+/// \ingroup PkgSurfaceMeshPatchLayoutRef
+/// A stretch of a cell's boundary along which it has one neighbour (see `Cell_geometry::boundary`).
+template <class FT>
+struct Cell_boundary_run
+{
+  /// the neighbour along it, or `Cell_geometry::no_cell` along the border of the mesh
+  std::size_t cell = std::size_t(-1);
+  FT length = 0; ///< its length
+};
+
 /*!
 \ingroup PkgSurfaceMeshPatchLayoutRef
 
-The geometry of one cell of a labelled mesh, as `fit_cell_geometry()` finds it.
+The geometry of one cell of a labelled mesh and its place among the other cells, as
+`fit_cell_geometry()` finds it: with the cells' boundaries, a user walks the layout as a
+B-rep, from a face patch along its boundary to its fillets, across a fillet to the face
+patch on its other side, around a node patch through the fillets and faces that meet
+there. A crease is a pair of face patches that are neighbours: its length and angle are
+those of their `Cell_neighbor`.
 
 \tparam GeomTraits a model of `Kernel`
 */
@@ -81,6 +114,14 @@ struct Cell_geometry
   FT half_angle = 0; ///< CONE: the angle between its axis and its surface lines, in radians
   FT rms_distance = 0; ///< the root mean square distance of its vertices to the surface (area-weighted; to the least-squares plane for FREE_FORM)
   FT max_distance = 0; ///< the largest distance of a vertex to the surface
+  /// FACE_PATCH cells: the share of the cell (by the area its vertices stand for) farther
+  /// from the surface than two robust standard deviations of the distances (at least half
+  /// the fitting tolerance): a part of a blend the face patch reached into, which the fit
+  /// leaves out; 0 for other cells.
+  FT outlier_share = 0;
+  /// FACE_PATCH cells: the RMS distance of the other vertices (`rms_distance` of all of
+  /// them); the surface is chosen by this one where the outliers are at most a fifth.
+  FT inlier_rms_distance = 0;
   /// FILLET and NODE_PATCH cells: the radius of the balls whose envelope it is (a
   /// constant-radius blend along a straight or circular edge), positive where the cell is
   /// convex (its normals point away from the centres of the balls), negative where it is
@@ -91,8 +132,45 @@ struct Cell_geometry
   /// against the radius for a constant-radius blend, large for a variable one.
   FT blend_spread = 0;
   /// The cells that share an edge with it, by increasing index, with the length of the
-  /// boundary shared with each.
-  std::vector<std::pair<std::size_t, FT>> neighbors;
+  /// boundary shared with each and the angle across it.
+  std::vector<Cell_neighbor<FT>> neighbors;
+
+  /// The index of no cell: the neighbour along the border of an open mesh, a missing face
+  /// patch of `joined_faces`.
+  static constexpr std::size_t no_cell = std::size_t(-1);
+  /// The type of its faces (the face type of its first face).
+  Cell_type type = Cell_type::FACE_PATCH;
+  /// Its boundary: one closed loop per boundary component, longest first (a disc has one, a
+  /// ring around a hole two), each the runs of its neighbours in the order met walking
+  /// the boundary with the cell on the left (counterclockwise seen from the side the face
+  /// normals point to); consecutive edges beside the same neighbour are one run, and a
+  /// loop starts where its neighbour changes. A fillet's outer loop reads: face patch,
+  /// node patch (or whatever ends it), the other face patch, the other end; a node patch's
+  /// loop alternates fillets and the face patches between them.
+  std::vector<std::vector<Cell_boundary_run<FT>>> boundary;
+
+  /// FILLET cells: the two face patches it joins, its face-patch neighbours of the longest
+  /// shared boundary (`no_cell` where it has fewer than two); else both `no_cell`.
+  std::array<std::size_t, 2> joined_faces = {{std::size_t(-1), std::size_t(-1)}};
+  /// FILLET cells with a `blend_radius`: the path of the centres of the balls whose
+  /// envelope it is, a polyline from the end next to its first end run to the other (the
+  /// centres of the balls at its end vertices, and between them one point per station
+  /// about a radius apart, at least three edge lengths); a fillet that closes on itself (a
+  /// ring around a hole or a boss) repeats its first point last. Empty for other cells.
+  std::vector<Point_3> spine;
+  FT spine_length = 0; ///< the length of `spine`: the length of the fillet along its edge
+  /// FILLET cells with a `blend_radius`: the ball radius at the first and the last point
+  /// of the spine (signed as `blend_radius`). The local radius of each station is the one
+  /// whose ball centres gather closest across the fillet; where these radii change along
+  /// the spine by more than 5 % of the radius and three times the standard error of their
+  /// trend, the fillet is of variable radius and each end radius is a straight line
+  /// through the stations of the quarter of the spine next to it, taken at the end. Else
+  /// (and for a ring) both are `blend_radius`.
+  std::array<FT, 2> end_radii = {{0, 0}};
+  /// The smallest and the largest magnitude of the local radii along the spine of a
+  /// variable-radius fillet (each the median of three consecutive stations), signed as
+  /// `blend_radius`; both `blend_radius` for a constant one.
+  std::array<FT, 2> radius_range = {{0, 0}};
 };
 
 namespace internal {
@@ -114,7 +192,8 @@ inline double curvature_radius_of_edges(std::vector<double> curvature)
 \ingroup PkgSurfaceMeshPatchLayoutRef
 
 Fits a surface to every cell of a labelled mesh and measures it: its area, the plane,
-sphere, cylinder or cone that fits it, the radius of a blend, and the cells beside it.
+sphere, cylinder, cone or torus that fits it, the radius of a blend, the path and length
+of a fillet, and the cells beside it in order around it.
 The mesh is typically the output of `split_along_patch_layout()` (whose cells are exact
 face sets) or a mesh labelled by `label_faces_with_patch_layout()`, but any labelling
 will do.
@@ -123,18 +202,36 @@ Each cell is fitted with a plane (least squares on its vertices), a sphere (alge
 refined by Gauss-Newton steps on the geometric distances), a cylinder (its axis the
 direction its face normals are orthogonal to, its section a circle fitted to the vertices
 projected along it) and a cone (its axis the direction its face normals make a constant
-angle with, its apex the point nearest to all tangent planes). The surface reported is
-the one of fewest parameters (plane, sphere, cylinder, cone) whose RMS distance to the
-vertices is within 1.5 times the best fit's (plus a hundredth of the mean edge length), so
-that a fit with more freedom is taken only where it fits clearly better; it is
-FREE_FORM when even the best fit is farther than `fitting_tolerance`. The vertices
-weigh a third of the area of their faces in the cell.
+angle with, its apex the point nearest to all tangent planes); a blend also with a torus
+(from the circle of its balls' centres). The surface reported is the one of fewest
+parameters (plane, sphere, cylinder, cone, torus) whose RMS distance to the vertices is
+within 1.1 times the best fit's (plus a hundredth of the mean edge length), so that a
+fit with more freedom is taken only where it fits clearly better; it is FREE_FORM when
+even the best fit is farther than `fitting_tolerance`. The vertices weigh a third of the
+area of their faces in the cell. A face patch may reach into the blends beside it, and
+the vertices that `split_along_patch_layout()` puts on the mesh's faces lie on their
+chords, inside a curved surface: each fit is made again without the vertices and faces
+beyond two robust standard deviations of the fit before (at least half the tolerance),
+until that band stops shrinking; a face patch is judged by the RMS distance of the
+vertices left where they are at least four fifths of it (`Cell_geometry::outlier_share`).
 
 Fillets and node patches also get the radius of the balls whose envelope they are
 (`Cell_geometry::blend_radius`): a fillet of constant radius `r` along an edge is the
 surface swept by a ball of radius `r`, so every vertex moved by `r` against its normal
 lands on the ball's path; the radius is the one that brings the moved vertices closest to
-a line or a circle (a fillet along a straight edge or a circular one).
+a line or a circle (a fillet along a straight edge or a circular one). A fillet's spine
+follows the balls' centres along it from one end to the other, station by station (by
+the distance along the cell's edges from its first end, or by the angle about its centre
+for a ring), each station with its own radius, so that a variable-radius fillet gets its
+two end radii and its range of radii (`Cell_geometry::end_radii`,
+`Cell_geometry::radius_range`).
+
+The topology comes from the labels alone: the boundary of every cell walked as loops of
+runs of one neighbour each, the neighbours with the length and the mean dihedral angle of
+the boundary shared with each (the angle of a crease between two face patches, about 0
+where a fillet meets the faces it is tangent to), the two face patches every fillet
+joins. Two cells touching along less than about an edge length meet, in the part, at a
+point (a corner where several blends meet).
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FacePatchMap a model of `ReadablePropertyMap` from faces to `std::size_t`, the cell of each face, in `[0, number_of_cells)`
@@ -221,18 +318,46 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
   auto to_vector = [](const Vec3& v) { return typename GT::Vector_3(v.x, v.y, v.z); };
 
   std::vector<Cell_geometry<GT>> out(number_of_cells);
-  // the neighbours: the edges whose faces lie in two cells
-  std::vector<std::vector<std::pair<std::size_t, double>>> beside(number_of_cells);
-  for(auto e : edges(tm))
+  std::vector<Cell_type> type_of(number_of_cells, Cell_type::FACE_PATCH);
+  for(std::size_t c = 0; c < number_of_cells; ++c)
+    if(!faces_of(c).empty()) type_of[c] = get(face_type, faces_of(c).front());
+  // the boundaries, and from them the neighbours
+  const auto loops = cell_boundaries(tm, number_of_cells, [&](face_descriptor f) { return std::size_t(get(face_patch, f)); }, point);
+  typedef Boundary_run<typename Graph_traits::halfedge_descriptor> Run;
+  for(std::size_t c = 0; c < number_of_cells; ++c)
   {
-    const auto hd = halfedge(e, tm);
-    const face_descriptor f = face(hd, tm), g = face(opposite(hd, tm), tm);
-    if(f == Graph_traits::null_face() || g == Graph_traits::null_face()) continue;
-    const std::size_t a = get(face_patch, f), b = get(face_patch, g);
-    if(a == b) continue;
-    const double len = distance(point(source(hd, tm)), point(target(hd, tm)));
-    beside[a].emplace_back(b, len);
-    beside[b].emplace_back(a, len);
+    Cell_geometry<GT>& cell = out[c];
+    cell.type = type_of[c];
+    std::vector<Run> runs; // every run beside another cell, by neighbour
+    for(const auto& loop : loops[c])
+    {
+      cell.boundary.emplace_back();
+      for(const Run& r : loop)
+      {
+        Cell_boundary_run<typename GT::FT> run;
+        run.cell = r.cell;
+        run.length = r.length;
+        cell.boundary.back().push_back(run);
+        if(r.cell != Run::no_cell) runs.push_back(Run{r.cell, r.length, r.angle_times_length, {}});
+      }
+    }
+    std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.cell < b.cell; });
+    for(std::size_t k = 0; k < runs.size();)
+    {
+      Cell_neighbor<typename GT::FT> n;
+      n.cell = runs[k].cell;
+      double angle = 0;
+      for(; k < runs.size() && runs[k].cell == n.cell; ++k) { n.length += runs[k].length; angle += runs[k].angle_times_length; }
+      n.angle = n.length > 0 ? angle / n.length : 0;
+      cell.neighbors.push_back(n);
+    }
+    if(cell.type != Cell_type::FILLET) continue;
+    // the two face patches of the longest shared boundary
+    std::vector<std::pair<double, std::size_t>> faces_beside;
+    for(const auto& n : cell.neighbors)
+      if(type_of[n.cell] == Cell_type::FACE_PATCH) faces_beside.emplace_back(n.length, n.cell);
+    std::sort(faces_beside.rbegin(), faces_beside.rend());
+    for(std::size_t k = 0; k < 2 && k < faces_beside.size(); ++k) cell.joined_faces[k] = faces_beside[k].second;
   }
 
   std::vector<std::size_t> slot(num_vertices(tm), std::size_t(-1)); // a vertex's sample in the current cell
@@ -259,36 +384,73 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
       }
     return curvature_radius_of_edges(std::move(curvature));
   };
-  // the samples of the vertices inside cell c (`used`: the vertex indices of `s`): at its
-  // boundary a vertex normal averages the faces of one side only and leans into the cell
-  // by half a face's turn; all of them where too few are inside
-  Surface_samples inner;
-  auto inner_samples = [&](const Surface_samples& s, const std::vector<std::size_t>& used, std::size_t c) -> const Surface_samples& {
-    inner = Surface_samples();
+  // whether each sample of cell c (`used`: the vertex indices of the samples) is inside
+  // it: at its boundary a vertex normal averages the faces of one side only and leans
+  // into the cell by half a face's turn
+  auto interior_samples = [&](const std::vector<std::size_t>& used, std::size_t c) {
+    std::vector<bool> interior(used.size(), true);
     for(std::size_t k = 0; k < used.size(); ++k)
-    {
-      bool interior = true;
       for(auto hd : halfedges_around_target(halfedge(vertex_of[used[k]], tm), tm))
       {
         const face_descriptor g = face(hd, tm);
-        if(g == Graph_traits::null_face() || get(face_patch, g) != c) { interior = false; break; }
+        if(g == Graph_traits::null_face() || get(face_patch, g) != c) { interior[k] = false; break; }
       }
-      if(!interior) continue;
+    return interior;
+  };
+  // the samples inside the cell; all of them where too few are inside
+  Surface_samples inner;
+  auto inner_samples = [&](const Surface_samples& s, const std::vector<bool>& interior) -> const Surface_samples& {
+    inner = Surface_samples();
+    for(std::size_t k = 0; k < interior.size(); ++k)
+    {
+      if(!interior[k]) continue;
       inner.point.push_back(s.point[k]);
       inner.point_weight.push_back(s.point_weight[k]);
       inner.point_normal.push_back(s.point_normal[k]);
     }
     return inner.point.size() >= 8 ? inner : s;
   };
+  // the spine of fillet c from its samples (`slot` holds their indices): its ends are the
+  // runs of its longest boundary loop beside cells other than the two it joins, the two
+  // longest groups of consecutive such runs; a fillet whose longest loop has none is a ring
+  auto spine_of_fillet = [&](std::size_t c, const Surface_samples& s, const std::vector<bool>& interior,
+                             const std::array<std::size_t, 2>& joined, double radius) {
+    std::vector<std::pair<std::size_t, std::size_t>> cell_edges;
+    for(face_descriptor fd : faces_of(c))
+      for(auto hd : halfedges_around_face(halfedge(fd, tm), tm))
+        cell_edges.emplace_back(slot[get(vim, source(hd, tm))], slot[get(vim, target(hd, tm))]);
+    std::vector<std::pair<double, std::vector<std::size_t>>> ends; // length, samples
+    if(!loops[c].empty())
+    {
+      const auto& loop = loops[c].front();
+      auto is_end = [&](const Run& r) { return r.cell != joined[0] && r.cell != joined[1]; };
+      // start the walk after a side run, so that no group of end runs is split
+      std::size_t k0 = 0;
+      while(k0 < loop.size() && is_end(loop[k0])) ++k0;
+      bool open = false;
+      for(std::size_t i = 0; i < loop.size(); ++i)
+      {
+        const Run& r = loop[(k0 + i) % loop.size()];
+        if(!is_end(r)) { open = false; continue; }
+        if(!open) ends.emplace_back(0., std::vector<std::size_t>());
+        open = true;
+        ends.back().first += r.length;
+        for(auto hd : r.halfedges)
+          for(auto v : {source(hd, tm), target(hd, tm)}) ends.back().second.push_back(slot[get(vim, v)]);
+      }
+      std::sort(ends.begin(), ends.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    }
+    const std::vector<std::size_t> none;
+    const bool ring = ends.empty() && loops[c].size() >= 2;
+    const std::vector<std::size_t>& start = ends.empty() ? none : ends[0].second;
+    const std::vector<std::size_t>& finish = ends.size() < 2 ? none : ends[1].second;
+    if(!ring && start.empty()) return Fillet_spine(); // one loop beside the two faces only: no ends to go from
+    return fillet_spine(s, interior.empty() ? std::vector<bool>(s.point.size(), true) : interior, cell_edges, start, finish,
+                        radius, (std::max)(0.5 * std::abs(radius), 2 * h));
+  };
   for(std::size_t c = 0; c < number_of_cells; ++c)
   {
     Cell_geometry<GT>& cell = out[c];
-    std::sort(beside[c].begin(), beside[c].end());
-    for(const auto& n : beside[c])
-    {
-      if(!cell.neighbors.empty() && cell.neighbors.back().first == n.first) cell.neighbors.back().second += n.second;
-      else cell.neighbors.emplace_back(n.first, n.second);
-    }
     if(faces_of(c).empty()) continue;
 
     Surface_samples s;
@@ -331,7 +493,7 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     cell.number_of_faces = faces_of(c).size();
     cell.area = area;
 
-    const Cell_type type = get(face_type, faces_of(c).front());
+    const Cell_type type = type_of[c];
     const bool blend = type == Cell_type::FILLET || type == Cell_type::NODE_PATCH;
     // the primitives, in order of their number of parameters, fitted to at most a few
     // thousand of the cell's samples and measured on all; the torus where the cell is a
@@ -341,26 +503,54 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     Primitive_fit fits[5];
     const Surface_type types[5] = {Surface_type::PLANE, Surface_type::SPHERE, Surface_type::CYLINDER, Surface_type::CONE,
                                    Surface_type::TORUS};
+    // how closely a fit follows the cell: the RMS distance of its vertices; of a face
+    // patch, the RMS of those within the inlier band where at least four fifths of it are
+    auto quality = [&](const Primitive_fit& f) {
+      return type == Cell_type::FACE_PATCH && f.outlier_share <= 0.2 ? f.inlier_rms : f.rms;
+    };
     auto best_rms = [&]() {
       double best = std::numeric_limits<double>::infinity();
       for(const Primitive_fit& f : fits)
-        if(f.valid) best = (std::min)(best, f.rms);
+        if(f.valid) best = (std::min)(best, quality(f));
       return best;
     };
     // the first that fits within 1.1 times the best RMS, or a hundredth of an edge length
     auto choose = [&](double best) {
       if(!(best <= tolerance)) return -1;
       for(int k = 0; k < 5; ++k)
-        if(fits[k].valid && fits[k].rms <= 1.1 * best + 0.01 * h) return k;
+        if(fits[k].valid && quality(fits[k]) <= 1.1 * best + 0.01 * h) return k;
       return -1;
     };
     // in turn, until one fits within a hundredth of an edge length: none after it can be
     // chosen, and none before it can be with a better best
+    auto fit_of_kind = [](const Surface_samples& x, int k) {
+      return k == 0 ? fit_plane(x) : k == 1 ? fit_sphere(x) : k == 2 ? fit_cylinder(x) : fit_cone(x);
+    };
     for(int k = 0; k < 4; ++k)
     {
-      fits[k] = k == 0 ? fit_plane(few) : k == 1 ? fit_sphere(few) : k == 2 ? fit_cylinder(few) : fit_cone(few);
-      measure_on(s, fits[k]);
-      if(fits[k].valid && fits[k].rms <= 0.01 * h && choose(best_rms()) == k) break;
+      fits[k] = fit_of_kind(few, k);
+      measure_on(few, fits[k]);
+      if(fits[k].valid)
+      {
+        // a face patch may reach into the blends beside it, and the vertices a cut put
+        // on the mesh's faces lie on chords, inside a curved surface: fitted again
+        // without the samples beyond the inlier band of the fit before, until the band
+        // stops shrinking (on the subsample; measured on all samples at the end)
+        double band = inlier_band(few, fits[k], 0.5 * tolerance);
+        for(int round = 0; round < 4; ++round)
+        {
+          Primitive_fit refit = fit_of_kind(inliers_of(few, fits[k], band), k);
+          measure_on(few, refit);
+          if(!refit.valid) break;
+          fits[k] = refit;
+          const double next_band = inlier_band(few, fits[k], 0.5 * tolerance);
+          const bool settled = next_band >= 0.9 * band;
+          band = next_band;
+          if(settled) break;
+        }
+        measure_with_inliers(s, fits[k], band);
+      }
+      if(fits[k].valid && quality(fits[k]) <= 0.01 * h && choose(best_rms()) == k) break;
     }
     const int simple = choose(best_rms());
     const bool round = simple == 1 || simple == 2; // a sphere or a cylinder
@@ -375,9 +565,13 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     const double sign = divergence >= 0 ? 1. : -1.;
     double signed_blend = 0, spread = 0;
     const Surface_samples* spine_samples = nullptr;
+    std::vector<bool> interior;
     if(blend || simple < 0)
-      spine_samples = &inner_samples(s, used, c);
-    if(spine_samples && !(blend && round && fits[simple].rms <= 0.25 * tolerance))
+    {
+      interior = interior_samples(used, c);
+      spine_samples = &inner_samples(s, interior);
+    }
+    if(spine_samples && !(blend && round && quality(fits[simple]) <= 0.25 * tolerance))
     {
       const Surface_samples spine_few = subsample(*spine_samples, 4000);
       signed_blend = fit_blend_radius(spine_few, curvature_radius_of_cell(c), sign, spread);
@@ -402,6 +596,11 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     cell.half_angle = f.half_angle;
     cell.rms_distance = f.valid ? f.rms : 0;
     cell.max_distance = f.valid ? f.max : 0;
+    if(type == Cell_type::FACE_PATCH && f.valid && std::isfinite(f.inlier_rms))
+    {
+      cell.inlier_rms_distance = f.inlier_rms;
+      cell.outlier_share = f.outlier_share;
+    }
     if(blend && signed_blend != 0)
     {
       // the radius of the fitted surface where it is one of constant radius (a fit to the
@@ -412,6 +611,14 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
       else if(cell.surface == Surface_type::TORUS) r = f.minor_radius;
       cell.blend_radius = sign * r;
       cell.blend_spread = std::isfinite(spread) ? spread : 0;
+    }
+    if(type == Cell_type::FILLET && cell.blend_radius != 0)
+    {
+      const Fillet_spine spine = spine_of_fillet(c, s, interior, cell.joined_faces, cell.blend_radius);
+      for(const Vec3& p : spine.points) cell.spine.push_back(to_point(p));
+      cell.spine_length = spine.length;
+      cell.end_radii = {{spine.radius_at_start, spine.radius_at_end}};
+      cell.radius_range = {{spine.min_radius, spine.max_radius}};
     }
     for(std::size_t v : used) slot[v] = std::size_t(-1);
   }

@@ -52,6 +52,9 @@ struct Primitive_fit
   double radius = 0, half_angle = 0, minor_radius = 0;
   double cos_half_angle = 1, sin_half_angle = 0; // CONE
   double rms = std::numeric_limits<double>::infinity(), max = std::numeric_limits<double>::infinity();
+  // of the samples within the inlier band (see inlier_band()): their RMS distance, and the
+  // share of the weight of those outside it
+  double inlier_rms = std::numeric_limits<double>::infinity(), outlier_share = 1;
 };
 
 inline Vec3 weighted_mean(const std::vector<Vec3>& p, const std::vector<double>& w)
@@ -149,6 +152,70 @@ inline double distance_to(const Primitive_fit& f, const Vec3& p);
 inline void measure_on(const Surface_samples& s, Primitive_fit& f)
 {
   if(f.valid) measure_fit(s, f, [&](const Vec3& p) { return distance_to(f, p); });
+}
+
+// The distance within which a sample is an inlier of fit `f`: two robust standard
+// deviations of the distances of the samples (a standard deviation is 1.4826 times their
+// weighted median), at least `least`.
+inline double inlier_band(const Surface_samples& s, const Primitive_fit& f, double least)
+{
+  std::vector<std::pair<double, double>> d; // |distance|, weight
+  d.reserve(s.point.size());
+  double total = 0;
+  for(std::size_t i = 0; i < s.point.size(); ++i)
+  {
+    d.emplace_back(std::abs(distance_to(f, s.point[i])), s.point_weight[i]);
+    total += s.point_weight[i];
+  }
+  std::sort(d.begin(), d.end());
+  double below = 0, median = 0;
+  for(const auto& x : d)
+    if((below += x.second) >= 0.5 * total) { median = x.first; break; }
+  return (std::max)(2 * 1.4826 * median, least);
+}
+
+// The samples of `s` within `band` of fit `f`: its vertices, and its faces by their centroid.
+inline Surface_samples inliers_of(const Surface_samples& s, const Primitive_fit& f, double band)
+{
+  Surface_samples out;
+  for(std::size_t i = 0; i < s.point.size(); ++i)
+    if(std::abs(distance_to(f, s.point[i])) <= band)
+    {
+      out.point.push_back(s.point[i]);
+      out.point_weight.push_back(s.point_weight[i]);
+      out.point_normal.push_back(s.point_normal[i]);
+    }
+  for(std::size_t i = 0; i < s.normal.size(); ++i)
+    if(std::abs(distance_to(f, s.face_centroid[i])) <= band)
+    {
+      out.normal.push_back(s.normal[i]);
+      out.face_area.push_back(s.face_area[i]);
+      out.face_centroid.push_back(s.face_centroid[i]);
+    }
+  return out;
+}
+
+// The RMS and largest distances of the samples of `s` to fit `f` (as measure_on()), and
+// in one pass the RMS distance of those within `band` of it and the weight share of the
+// others.
+inline void measure_with_inliers(const Surface_samples& s, Primitive_fit& f, double band)
+{
+  if(!f.valid) return;
+  double sum = 0, total = 0, largest = 0, inlier_sum = 0, inside = 0;
+  for(std::size_t i = 0; i < s.point.size(); ++i)
+  {
+    const double x = distance_to(f, s.point[i]);
+    if(!std::isfinite(x)) { f.valid = false; return; }
+    const double w = s.point_weight[i];
+    sum += w * x * x;
+    total += w;
+    largest = (std::max)(largest, std::abs(x));
+    if(std::abs(x) <= band) { inlier_sum += w * x * x; inside += w; }
+  }
+  f.rms = total > 0 ? std::sqrt(sum / total) : 0;
+  f.max = largest;
+  f.inlier_rms = inside > 0 ? std::sqrt(inlier_sum / inside) : std::numeric_limits<double>::infinity();
+  f.outlier_share = total > 0 ? 1 - inside / total : 1;
 }
 
 // Least-squares plane of the faces (their area-weighted second moment, through the

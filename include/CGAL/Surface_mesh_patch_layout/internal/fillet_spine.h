@@ -1,0 +1,276 @@
+// Copyright (c) 2026 The Surface_mesh_patch_layout authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FILLET_SPINE_H
+#define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FILLET_SPINE_H
+
+#include <CGAL/Surface_mesh_patch_layout/internal/surface_fits.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_patch_layout {
+namespace internal {
+
+// The path of the balls whose envelope a fillet is, and their radius along it.
+struct Fillet_spine
+{
+  std::vector<Vec3> points; // from one end to the other; a closed spine repeats its first point last
+  double length = 0;        // of that polyline
+  bool closed = false;
+  // signed as the blend radius (positive: convex): of a variable-radius fillet, lines
+  // through the stations' radii at its ends, and the range of those radii (smoothed over
+  // three stations); of a constant one, the fitted radius
+  double radius_at_start = 0, radius_at_end = 0;
+  double min_radius = 0, max_radius = 0;
+};
+
+// The local radius of a short piece of a fillet of tangent `t`: the signed r for which
+// the vertices moved by r against their normals gather closest to one point across the
+// fillet (least squares in the plane orthogonal to t: the centre of a circular section is
+// p - r n for every point p of it). 0 where the normals hardly turn across the piece.
+inline double local_blend_radius(const std::vector<Vec3>& p, const std::vector<Vec3>& n, const std::vector<double>& w,
+                                 const Vec3& t)
+{
+  const Vec3 pm = weighted_mean(p, w), nm = weighted_mean(n, w);
+  double covariance = 0, variance = 0, total = 0;
+  for(std::size_t i = 0; i < p.size(); ++i)
+  {
+    const Vec3 dp = tangential(p[i] - pm, t), dn = tangential(n[i] - nm, t);
+    covariance += w[i] * dot(dp, dn);
+    variance += w[i] * squared_norm(dn);
+    total += w[i];
+  }
+  // normals spanning less than about 10 degrees give no radius worth the name
+  if(!(total > 0) || variance < 0.003 * total) return 0;
+  return covariance / variance;
+}
+
+// The spine of a fillet cell from its vertex samples `s` (`interior[i]`: sample i has all
+// its faces in the cell, so that its normal is the surface's), the edges between them
+// (`edges`, pairs of sample indices), the samples on its two ends (`start`, `finish`;
+// `finish` may be empty, and both are empty for a closed fillet, a ring around a hole or a
+// boss) and its fitted constant radius `signed_radius` (the station radius where a station
+// has none of its own). Stations along the fillet, about `station_length` apart: by the
+// edge-path distance from `start` for an open fillet, by the angle about the centroid of
+// the balls' centres for a closed one; each station's point is the centre of the balls of
+// its samples at the station's radius.
+inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<bool>& interior,
+                                 const std::vector<std::pair<std::size_t, std::size_t>>& edges,
+                                 const std::vector<std::size_t>& start, const std::vector<std::size_t>& finish,
+                                 double signed_radius, double station_length)
+{
+  Fillet_spine spine;
+  const std::size_t n = s.point.size();
+  if(n < 4 || !(station_length > 0)) return spine;
+  std::vector<double> t(n, std::numeric_limits<double>::infinity()); // the parameter of each sample
+  double extent = 0;
+  spine.closed = start.empty();
+  if(!spine.closed)
+  {
+    // Dijkstra over the cell's edges from the start
+    std::vector<std::size_t> first(n + 1, 0);
+    for(const auto& e : edges) { ++first[e.first + 1]; ++first[e.second + 1]; }
+    for(std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+    std::vector<std::size_t> other(first.back()), fill(first.begin(), first.end() - 1);
+    for(const auto& e : edges) { other[fill[e.first]++] = e.second; other[fill[e.second]++] = e.first; }
+    typedef std::pair<double, std::size_t> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    for(std::size_t i : start) { t[i] = 0; queue.emplace(0., i); }
+    while(!queue.empty())
+    {
+      const Entry e = queue.top();
+      queue.pop();
+      if(e.first > t[e.second]) continue;
+      for(std::size_t k = first[e.second]; k < first[e.second + 1]; ++k)
+      {
+        const std::size_t j = other[k];
+        const double d = e.first + distance(s.point[e.second], s.point[j]);
+        if(d < t[j]) { t[j] = d; queue.emplace(d, j); }
+      }
+    }
+    for(double d : t)
+      if(std::isfinite(d)) extent = (std::max)(extent, d);
+    if(!(extent > 0)) return spine;
+  }
+  else
+  {
+    // the angle about the centre of the balls, in the plane they lie closest to
+    std::vector<Vec3> q(n);
+    for(std::size_t i = 0; i < n; ++i) q[i] = s.point[i] - s.point_normal[i] * signed_radius;
+    const Vec3 c = weighted_mean(q, s.point_weight);
+    std::array<double, 3> values;
+    std::array<Vec3, 3> vectors;
+    moment_eigenvectors(q, s.point_weight, c, values, vectors);
+    const Vec3 u = normalized(vectors[2]), v = normalized(vectors[1]);
+    double mean_distance = 0, total = 0;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      t[i] = std::atan2(dot(q[i] - c, v), dot(q[i] - c, u)) + CGAL_PI; // in [0, 2 pi]
+      mean_distance += s.point_weight[i] * distance(q[i], c);
+      total += s.point_weight[i];
+    }
+    extent = 2 * CGAL_PI;
+    station_length = total > 0 ? station_length / (mean_distance / total) : 0.; // as an angle
+    if(!(station_length > 0)) return spine;
+  }
+
+  // the stations: samples grouped by their parameter
+  const std::size_t stations =
+      std::size_t(std::clamp(std::round(extent / station_length), spine.closed ? 3. : 1., 512.));
+  struct Station
+  {
+    std::vector<Vec3> p, n;
+    std::vector<double> w;
+    Vec3 point_mean, normal_mean;
+    double radius = 0;
+  };
+  std::vector<Station> at(stations);
+  std::vector<double> all_weight(stations, 0.);
+  std::vector<Vec3> all_point(stations), all_normal(stations);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(!std::isfinite(t[i])) continue;
+    const std::size_t k = (std::min)(stations - 1, std::size_t(t[i] / extent * double(stations)));
+    all_point[k] += s.point[i] * s.point_weight[i];
+    all_normal[k] += s.point_normal[i] * s.point_weight[i];
+    all_weight[k] += s.point_weight[i];
+    if(!interior[i]) continue;
+    at[k].p.push_back(s.point[i]);
+    at[k].n.push_back(s.point_normal[i]);
+    at[k].w.push_back(s.point_weight[i]);
+  }
+  std::vector<std::size_t> used; // the stations with samples
+  for(std::size_t k = 0; k < stations; ++k)
+    if(all_weight[k] > 0)
+    {
+      at[k].point_mean = all_point[k] / all_weight[k];
+      at[k].normal_mean = all_normal[k] / all_weight[k];
+      used.push_back(k);
+    }
+  if(used.empty()) return spine;
+  // the local radii, across the direction from the station before to the one after
+  for(std::size_t u = 0; u < used.size(); ++u)
+  {
+    Station& st = at[used[u]];
+    const std::size_t before = u > 0 ? used[u - 1] : (spine.closed ? used.back() : used[u]);
+    const std::size_t after = u + 1 < used.size() ? used[u + 1] : (spine.closed ? used.front() : used[u]);
+    const Vec3 tangent = normalized(at[after].point_mean - at[before].point_mean);
+    if(st.p.size() >= 4 && squared_norm(tangent) > 0.5) st.radius = local_blend_radius(st.p, st.n, st.w, tangent);
+    // a radius of the other side or far from the fitted one is not this fillet's section
+    if(st.radius * signed_radius <= 0 || std::abs(st.radius) > 4 * std::abs(signed_radius) ||
+       std::abs(st.radius) < 0.25 * std::abs(signed_radius))
+      st.radius = 0;
+  }
+  // Whether the radius varies along the fillet: a line through the stations' radii (over
+  // the distance along the stations' mean points) whose change over the fillet is more
+  // than 5 % of the radius and three times its standard error. A ring, a short fillet and
+  // one whose radii show no trend beyond their scatter have the fitted constant radius.
+  bool variable = false;
+  if(!spine.closed)
+  {
+    double sw = 0, sx = 0, sr = 0, sxx = 0, sxr = 0, x = 0;
+    std::size_t n_radii = 0;
+    std::vector<std::array<double, 3>> xrw; // distance, radius, weight
+    for(std::size_t u = 0; u < used.size(); ++u)
+    {
+      if(u > 0) x += distance(at[used[u - 1]].point_mean, at[used[u]].point_mean);
+      const Station& st = at[used[u]];
+      if(st.radius == 0) continue;
+      double w = 0;
+      for(double a : st.w) w += a;
+      xrw.push_back({{x, st.radius, w}});
+      sw += w; sx += w * x; sr += w * st.radius; sxx += w * x * x; sxr += w * x * st.radius;
+      ++n_radii;
+    }
+    const double det = sw * sxx - sx * sx;
+    if(n_radii >= 3 && det > 1e-12 * sw * sxx)
+    {
+      const double slope = (sw * sxr - sx * sr) / det, intercept = (sr - slope * sx) / sw;
+      double residual = 0;
+      for(const auto& e : xrw) residual += e[2] * (e[1] - intercept - slope * e[0]) * (e[1] - intercept - slope * e[0]);
+      // the standard error of the slope, the stations counted as independent samples
+      const double variance = residual / sw * double(n_radii) / double(n_radii - 2);
+      const double spread = (sxx - sx * sx / sw) / sw; // of the distances
+      const double slope_error = std::sqrt(variance / (spread * double(n_radii)));
+      variable = std::abs(slope) * x > 0.05 * std::abs(signed_radius) && std::abs(slope) > 3 * slope_error;
+    }
+  }
+  auto radius_of = [&](const Station& st) { return variable && st.radius != 0 ? st.radius : signed_radius; };
+  auto centre_of = [&](const Station& st) { return st.point_mean - st.normal_mean * radius_of(st); };
+  // the end points: the centres of the balls of the end samples
+  auto end_point = [&](const std::vector<std::size_t>& end, const Station& nearest) {
+    Vec3 p, nn;
+    double w = 0;
+    for(std::size_t i : end) { p += s.point[i] * s.point_weight[i]; nn += s.point_normal[i] * s.point_weight[i]; w += s.point_weight[i]; }
+    return w > 0 ? (p - nn * radius_of(nearest)) / w : centre_of(nearest);
+  };
+  if(!spine.closed) spine.points.push_back(end_point(start, at[used.front()]));
+  for(std::size_t k : used) spine.points.push_back(centre_of(at[k]));
+  if(spine.closed) spine.points.push_back(spine.points.front());
+  else if(!finish.empty()) spine.points.push_back(end_point(finish, at[used.back()]));
+  for(std::size_t k = 1; k < spine.points.size(); ++k) spine.length += distance(spine.points[k - 1], spine.points[k]);
+
+  // the radius along the spine: stations with a radius of their own, at their arc length
+  std::vector<double> arc(spine.points.size(), 0.);
+  for(std::size_t k = 1; k < spine.points.size(); ++k) arc[k] = arc[k - 1] + distance(spine.points[k - 1], spine.points[k]);
+  const std::size_t offset = spine.closed ? 0 : 1; // the station points after the start point
+  std::vector<std::pair<double, double>> radius_at; // (arc length, radius), weighted by the station's weight
+  std::vector<double> weight;
+  for(std::size_t u = 0; u < used.size(); ++u)
+    if(at[used[u]].radius != 0)
+    {
+      radius_at.emplace_back(arc[u + offset], at[used[u]].radius);
+      double w = 0;
+      for(double x : at[used[u]].w) w += x;
+      weight.push_back(w);
+    }
+  spine.radius_at_start = spine.radius_at_end = spine.min_radius = spine.max_radius = signed_radius;
+  if(!variable || radius_at.empty()) return spine;
+  // smoothed over three consecutive stations (the median), so that one station's noise is no range
+  std::vector<double> smooth(radius_at.size());
+  for(std::size_t k = 0; k < radius_at.size(); ++k)
+  {
+    double a = radius_at[k > 0 ? k - 1 : k].second, b = radius_at[k].second,
+           c = radius_at[k + 1 < radius_at.size() ? k + 1 : k].second;
+    smooth[k] = (std::max)((std::min)(a, b), (std::min)((std::max)(a, b), c));
+  }
+  spine.min_radius = *std::min_element(smooth.begin(), smooth.end());
+  spine.max_radius = *std::max_element(smooth.begin(), smooth.end());
+  if(spine.min_radius < 0) std::swap(spine.min_radius, spine.max_radius); // by magnitude for a concave fillet
+  // at each end, a line r(s) through the radii of the stations of the quarter of the
+  // spine next to it (at least two), by weighted least squares, taken at the end: a
+  // variable radius need not vary linearly over the whole fillet
+  auto line_at = [&](double end) {
+    std::vector<std::pair<double, std::size_t>> by_distance;
+    for(std::size_t k = 0; k < radius_at.size(); ++k) by_distance.emplace_back(std::abs(radius_at[k].first - end), k);
+    std::sort(by_distance.begin(), by_distance.end());
+    double sw = 0, ss = 0, sr = 0, sss = 0, ssr = 0;
+    for(std::size_t m = 0; m < by_distance.size() && (m < 2 || by_distance[m].first <= 0.25 * spine.length); ++m)
+    {
+      const std::size_t k = by_distance[m].second;
+      const double w = weight[k], x = radius_at[k].first - end, r = radius_at[k].second;
+      sw += w; ss += w * x; sr += w * r; sss += w * x * x; ssr += w * x * r;
+    }
+    const double det = sw * sss - ss * ss;
+    const double slope = det > 1e-9 * sw * sss ? (sw * ssr - ss * sr) / det : 0.;
+    return (sr - slope * ss) / sw; // the line at x = 0, the end
+  };
+  spine.radius_at_start = line_at(0.);
+  spine.radius_at_end = line_at(spine.length);
+  return spine;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_patch_layout
+} // namespace CGAL
+
+#endif
