@@ -497,3 +497,28 @@ TEST(CellGeometry, EndRadiiOfVariableRadiusFillets)
   EXPECT_EQ(variable, 4u);
   EXPECT_EQ(constant, 8u);
 }
+
+TEST(CellGeometry, FacePatchesThatReachIntoBlendsAreTheirPlanes)
+{
+  // the tray without its bottom: the blends along the removed face are cut open (class 4),
+  // and the side walls' face patches run into them; every face patch is still the plane
+  // of its B-rep face (the fits leave the blend out), along a coordinate axis
+  const Fitted_layout f = fitted_layout("small_tray");
+  std::size_t planes = 0;
+  bool reaches_into_a_blend = false;
+  for(std::size_t c = 0; c < f.cells.size(); ++c)
+  {
+    const Geometry& g = f.cells[c];
+    if(g.type != PL::Cell_type::FACE_PATCH) continue;
+    ++planes;
+    EXPECT_EQ(g.surface, PL::Surface_type::PLANE) << "face patch " << c;
+    double best = 90;
+    for(const K::Vector_3& d : {K::Vector_3(1, 0, 0), K::Vector_3(0, 1, 0), K::Vector_3(0, 0, 1)})
+      best = std::min(best, angle_deg(g.axis, d));
+    EXPECT_LT(best, 0.2) << "face patch " << c;
+    EXPECT_LE(g.outlier_share, 0.5) << c;
+    reaches_into_a_blend = reaches_into_a_blend || g.outlier_share > 0.1;
+  }
+  EXPECT_EQ(planes, 9u);
+  EXPECT_TRUE(reaches_into_a_blend) << "no wall reaches into the cut-open blends: the test tests nothing";
+}

@@ -120,7 +120,7 @@ struct Cell_geometry
   /// leaves out; 0 for other cells.
   FT outlier_share = 0;
   /// FACE_PATCH cells: the RMS distance of the other vertices (`rms_distance` of all of
-  /// them); the surface is chosen by this one where the outliers are at most a fifth.
+  /// them); the surface is chosen by this one where the outliers are at most half of it.
   FT inlier_rms_distance = 0;
   /// FILLET and NODE_PATCH cells: the radius of the balls whose envelope it is (a
   /// constant-radius blend along a straight or circular edge), positive where the cell is
@@ -213,7 +213,8 @@ the vertices that `split_along_patch_layout()` puts on the mesh's faces lie on t
 chords, inside a curved surface: each fit is made again without the vertices and faces
 beyond two robust standard deviations of the fit before (at least half the tolerance),
 until that band stops shrinking; a face patch is judged by the RMS distance of the
-vertices left where they are at least four fifths of it (`Cell_geometry::outlier_share`).
+vertices left where they are at least half of it (`Cell_geometry::outlier_share`): its
+surface is what most of it is.
 
 Fillets and node patches also get the radius of the balls whose envelope they are
 (`Cell_geometry::blend_radius`): a fillet of constant radius `r` along an edge is the
@@ -504,9 +505,9 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     const Surface_type types[5] = {Surface_type::PLANE, Surface_type::SPHERE, Surface_type::CYLINDER, Surface_type::CONE,
                                    Surface_type::TORUS};
     // how closely a fit follows the cell: the RMS distance of its vertices; of a face
-    // patch, the RMS of those within the inlier band where at least four fifths of it are
+    // patch, the RMS of those within the inlier band where at least half of it is
     auto quality = [&](const Primitive_fit& f) {
-      return type == Cell_type::FACE_PATCH && f.outlier_share <= 0.2 ? f.inlier_rms : f.rms;
+      return type == Cell_type::FACE_PATCH && f.outlier_share <= 0.5 ? f.inlier_rms : f.rms;
     };
     auto best_rms = [&]() {
       double best = std::numeric_limits<double>::infinity();
