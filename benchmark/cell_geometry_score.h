@@ -16,46 +16,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace scoring {
-
-// One line of NAME.brep (see scripts/brep_geometry.py).
-struct Brep_surface
-{
-  int cls = 0;
-  std::string kind; // plane, cylinder, cone, sphere, torus, bspline
-  double radius = 0, end_radius[2] = {0, 0};
-  K::Vector_3 axis = K::Vector_3(0, 0, 0);
-  double half_angle_deg = 0;
-};
-
-// The surfaces of NAME.brep by id; empty if the file cannot be read.
-inline std::map<int, Brep_surface> read_brep(const std::string& path)
-{
-  std::map<int, Brep_surface> out;
-  std::ifstream is(path);
-  std::string line;
-  while(std::getline(is, line))
-  {
-    std::istringstream ls(line);
-    int id;
-    Brep_surface b;
-    double x, y, z;
-    if(ls >> id >> b.cls >> b.kind >> b.radius >> b.end_radius[0] >> b.end_radius[1] >> x >> y >> z >> b.half_angle_deg)
-    {
-      b.axis = K::Vector_3(x, y, z);
-      out[id] = b;
-    }
-  }
-  return out;
-}
 
 struct Geometry_score
 {

@@ -5,7 +5,8 @@
 // share of the area whose patch type is the B-rep class, B-rep surfaces matched one to
 // one by a patch with IoU > 0.8, and distance from the patch boundaries to the B-rep
 // boundaries. Used by the tests and by benchmark/score_parts, for our layout and for
-// the peers (which give patches without types).
+// the peers (which give patches without types). Also the geometry of the B-rep surfaces
+// (NAME.brep, from scripts/brep_geometry.py).
 
 #ifndef SMPL_TEST_BREP_SCORING_H
 #define SMPL_TEST_BREP_SCORING_H
@@ -17,9 +18,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace scoring {
@@ -134,6 +138,37 @@ inline Partition_score score_partition(const Mesh& input, const Mesh& m, const s
   std::sort(d.begin(), d.end());
   s.p95_distance = d[std::size_t(0.95 * double(d.size() - 1))];
   return s;
+}
+
+// One line of NAME.brep (see scripts/brep_geometry.py).
+struct Brep_surface
+{
+  int cls = 0;
+  std::string kind; // plane, cylinder, cone, sphere, torus, bspline
+  double radius = 0, end_radius[2] = {0, 0};
+  K::Vector_3 axis = K::Vector_3(0, 0, 0);
+  double half_angle_deg = 0;
+};
+
+// The surfaces of NAME.brep by id; empty if the file cannot be read.
+inline std::map<int, Brep_surface> read_brep(const std::string& path)
+{
+  std::map<int, Brep_surface> out;
+  std::ifstream is(path);
+  std::string line;
+  while(std::getline(is, line))
+  {
+    std::istringstream ls(line);
+    int id;
+    Brep_surface b;
+    double x, y, z;
+    if(ls >> id >> b.cls >> b.kind >> b.radius >> b.end_radius[0] >> b.end_radius[1] >> x >> y >> z >> b.half_angle_deg)
+    {
+      b.axis = K::Vector_3(x, y, z);
+      out[id] = b;
+    }
+  }
+  return out;
 }
 
 } // namespace scoring

@@ -6,6 +6,7 @@
 // aligned planes are those scripts/make_parts.py built them with).
 
 #include "analytic_surfaces.h"
+#include "brep_scoring.h"
 #include "cad_parts.h"
 #include "pipeline_run.h"
 
@@ -317,25 +318,6 @@ TEST(CellGeometry, RefusesLabelsBeyondTheCellsAndABadTolerance)
 
 namespace {
 
-// The B-rep surfaces of a shipped part as scripts/brep_geometry.py read them from its
-// B-rep model (data/NAME.brep): per surface id, its type, radius and end radii.
-struct Brep_surface
-{
-  std::string kind;
-  double radius = 0, end_radius[2] = {0, 0};
-};
-
-std::map<int, Brep_surface> read_brep(const std::string& name)
-{
-  std::map<int, Brep_surface> out;
-  std::ifstream is(std::string(SMPL_TEST_DATA_DIR) + "/" + name + ".brep");
-  int id, cls;
-  double x, y, z, half_angle;
-  Brep_surface b;
-  while(is >> id >> cls >> b.kind >> b.radius >> b.end_radius[0] >> b.end_radius[1] >> x >> y >> z >> half_angle) out[id] = b;
-  return out;
-}
-
 // A part cut along its layout, its cells fitted, and per cell the B-rep surface that
 // covers most of its area.
 struct Fitted_layout
@@ -470,7 +452,7 @@ TEST(CellGeometry, EndRadiiOfVariableRadiusFillets)
   // a plate whose every third edge has a fillet whose radius varies from 0.1 to 0.35
   // (scripts/make_parts.py); the B-rep radii at both ends of each fillet surface, and
   // those of the constant ones, from its B-rep model (data/fine_tapered.brep)
-  const auto brep = read_brep("fine_tapered");
+  const auto brep = scoring::read_brep(std::string(SMPL_TEST_DATA_DIR) + "/fine_tapered.brep");
   ASSERT_FALSE(brep.empty());
   const Fitted_layout f = fitted_layout("fine_tapered");
   std::size_t variable = 0, constant = 0;

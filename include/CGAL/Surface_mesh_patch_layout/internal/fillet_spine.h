@@ -33,6 +33,17 @@ struct Fillet_spine
   double min_radius = 0, max_radius = 0;
 };
 
+// A straight line r(x) fitted by weighted least squares to the points added.
+struct Weighted_line
+{
+  double sw = 0, sx = 0, sr = 0, sxx = 0, sxr = 0;
+  void add(double x, double r, double w) { sw += w; sx += w * x; sr += w * r; sxx += w * x * x; sxr += w * x * r; }
+  double determinant() const { return sw * sxx - sx * sx; }
+  // 0 where the abscissae are too close together (the determinant below `relative` sw sxx)
+  double slope(double relative) const { return determinant() > relative * sw * sxx ? (sw * sxr - sx * sr) / determinant() : 0.; }
+  double intercept(double slope) const { return (sr - slope * sx) / sw; }
+};
+
 // The local radius of a short piece of a fillet of tangent `t`: the signed r for which
 // the vertices moved by r against their normals gather closest to one point across the
 // fillet (least squares in the plane orthogonal to t: the centre of a circular section is
@@ -130,6 +141,7 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
   {
     std::vector<Vec3> p, n;
     std::vector<double> w;
+    double weight = 0; // of its inner samples: the sum of w
     Vec3 point_mean, normal_mean;
     double radius = 0;
   };
@@ -147,6 +159,7 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
     at[k].p.push_back(s.point[i]);
     at[k].n.push_back(s.point_normal[i]);
     at[k].w.push_back(s.point_weight[i]);
+    at[k].weight += s.point_weight[i];
   }
   std::vector<std::size_t> used; // the stations with samples
   for(std::size_t k = 0; k < stations; ++k)
@@ -177,7 +190,8 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
   bool variable = false;
   if(!spine.closed)
   {
-    double sw = 0, sx = 0, sr = 0, sxx = 0, sxr = 0, x = 0;
+    Weighted_line line;
+    double x = 0;
     std::size_t n_radii = 0;
     std::vector<std::array<double, 3>> xrw; // distance, radius, weight
     for(std::size_t u = 0; u < used.size(); ++u)
@@ -185,21 +199,18 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
       if(u > 0) x += distance(at[used[u - 1]].point_mean, at[used[u]].point_mean);
       const Station& st = at[used[u]];
       if(st.radius == 0) continue;
-      double w = 0;
-      for(double a : st.w) w += a;
-      xrw.push_back({{x, st.radius, w}});
-      sw += w; sx += w * x; sr += w * st.radius; sxx += w * x * x; sxr += w * x * st.radius;
+      xrw.push_back({{x, st.radius, st.weight}});
+      line.add(x, st.radius, st.weight);
       ++n_radii;
     }
-    const double det = sw * sxx - sx * sx;
-    if(n_radii >= 3 && det > 1e-12 * sw * sxx)
+    if(n_radii >= 3 && line.determinant() > 1e-12 * line.sw * line.sxx)
     {
-      const double slope = (sw * sxr - sx * sr) / det, intercept = (sr - slope * sx) / sw;
+      const double slope = line.slope(1e-12), intercept = line.intercept(slope);
       double residual = 0;
       for(const auto& e : xrw) residual += e[2] * (e[1] - intercept - slope * e[0]) * (e[1] - intercept - slope * e[0]);
       // the standard error of the slope, the stations counted as independent samples
-      const double variance = residual / sw * double(n_radii) / double(n_radii - 2);
-      const double spread = (sxx - sx * sx / sw) / sw; // of the distances
+      const double variance = residual / line.sw * double(n_radii) / double(n_radii - 2);
+      const double spread = (line.sxx - line.sx * line.sx / line.sw) / line.sw; // of the distances
       const double slope_error = std::sqrt(variance / (spread * double(n_radii)));
       variable = std::abs(slope) * x > 0.05 * std::abs(signed_radius) && std::abs(slope) > 3 * slope_error;
     }
@@ -217,11 +228,11 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
   for(std::size_t k : used) spine.points.push_back(centre_of(at[k]));
   if(spine.closed) spine.points.push_back(spine.points.front());
   else if(!finish.empty()) spine.points.push_back(end_point(finish, at[used.back()]));
-  for(std::size_t k = 1; k < spine.points.size(); ++k) spine.length += distance(spine.points[k - 1], spine.points[k]);
+  std::vector<double> arc(spine.points.size(), 0.); // the arc length of each spine point
+  for(std::size_t k = 1; k < spine.points.size(); ++k) arc[k] = arc[k - 1] + distance(spine.points[k - 1], spine.points[k]);
+  spine.length = arc.back();
 
   // the radius along the spine: stations with a radius of their own, at their arc length
-  std::vector<double> arc(spine.points.size(), 0.);
-  for(std::size_t k = 1; k < spine.points.size(); ++k) arc[k] = arc[k - 1] + distance(spine.points[k - 1], spine.points[k]);
   const std::size_t offset = spine.closed ? 0 : 1; // the station points after the start point
   std::vector<std::pair<double, double>> radius_at; // (arc length, radius), weighted by the station's weight
   std::vector<double> weight;
@@ -229,9 +240,7 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
     if(at[used[u]].radius != 0)
     {
       radius_at.emplace_back(arc[u + offset], at[used[u]].radius);
-      double w = 0;
-      for(double x : at[used[u]].w) w += x;
-      weight.push_back(w);
+      weight.push_back(at[used[u]].weight);
     }
   spine.radius_at_start = spine.radius_at_end = spine.min_radius = spine.max_radius = signed_radius;
   if(!variable || radius_at.empty()) return spine;
@@ -253,16 +262,13 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
     std::vector<std::pair<double, std::size_t>> by_distance;
     for(std::size_t k = 0; k < radius_at.size(); ++k) by_distance.emplace_back(std::abs(radius_at[k].first - end), k);
     std::sort(by_distance.begin(), by_distance.end());
-    double sw = 0, ss = 0, sr = 0, sss = 0, ssr = 0;
+    Weighted_line line;
     for(std::size_t m = 0; m < by_distance.size() && (m < 2 || by_distance[m].first <= 0.25 * spine.length); ++m)
     {
       const std::size_t k = by_distance[m].second;
-      const double w = weight[k], x = radius_at[k].first - end, r = radius_at[k].second;
-      sw += w; ss += w * x; sr += w * r; sss += w * x * x; ssr += w * x * r;
+      line.add(radius_at[k].first - end, radius_at[k].second, weight[k]);
     }
-    const double det = sw * sss - ss * ss;
-    const double slope = det > 1e-9 * sw * sss ? (sw * ssr - ss * sr) / det : 0.;
-    return (sr - slope * ss) / sw; // the line at x = 0, the end
+    return line.intercept(line.slope(1e-9)); // the line at x = 0, the end
   };
   spine.radius_at_start = line_at(0.);
   spine.radius_at_end = line_at(spine.length);
