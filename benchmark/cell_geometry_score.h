@@ -57,6 +57,25 @@ inline double angle_deg(const K::Vector_3& a, const K::Vector_3& b)
   return std::acos(std::min(1., c)) * 180 / CGAL_PI;
 }
 
+// The larger relative error of the two end radii of fillet cell c, a variable-radius one,
+// against B-rep surface s: against the surface's radius where the cell's spine ends (its
+// node patches need not end where the B-rep's corner blends do), or, where the surface has
+// no radius profile, against its end radii, the spine running either way.
+template <typename Cell>
+double end_radius_error(const Cell& c, const Brep_surface& s)
+{
+  const double a0 = std::abs(c.end_radii[0]), a1 = std::abs(c.end_radii[1]);
+  if(s.profile_centre.size() >= 2 && c.spine.size() >= 2)
+  {
+    const double r0 = radius_near(s, c.spine.front()), r1 = radius_near(s, c.spine.back());
+    return std::max(std::abs(a0 - r0) / r0, std::abs(a1 - r1) / r1);
+  }
+  const double e0 = s.end_radius[0], e1 = s.end_radius[1];
+  const double same = std::max(std::abs(a0 - e0) / e0, std::abs(a1 - e1) / e1);
+  const double swapped = std::max(std::abs(a0 - e1) / e1, std::abs(a1 - e0) / e0);
+  return std::min(same, swapped);
+}
+
 // input: the part's mesh with its ground truth `surface` and `cls` per face; `match`: the cell
 // matched to each B-rep surface (score_partition()); `cells`: fit_cell_geometry() of the
 // layout's cells.
@@ -97,11 +116,7 @@ inline Geometry_score score_cell_geometry(const Mesh& input, const std::vector<i
         g.fillet_radius.push_back(std::abs(std::abs(c.blend_radius) - s.radius) / s.radius);
       else
       {
-        // the cell's spine may run either way along the surface
-        const double a0 = std::abs(c.end_radii[0]), a1 = std::abs(c.end_radii[1]);
-        const double same = std::max(std::abs(a0 - e0) / e0, std::abs(a1 - e1) / e1);
-        const double swapped = std::max(std::abs(a0 - e1) / e1, std::abs(a1 - e0) / e0);
-        g.end_radius.push_back(std::min(same, swapped));
+        g.end_radius.push_back(end_radius_error(c, s));
       }
     }
   }

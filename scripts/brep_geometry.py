@@ -11,16 +11,20 @@ parts of data/), classified as the script that made them does (the same surface 
 the parts' NAME.gt), but not meshed. For each part writes NAME.brep, one line per
 B-rep surface:
 
-  <id> <class> <type> <radius> <radius at one end> <radius at the other end> <ax> <ay> <az> <half angle, degrees>
+  <id> <class> <type> <radius> <radius at one end> <radius at the other end> <ax> <ay> <az> <half angle, degrees> [<m> <x y z r> ...]
 
 type: plane, cylinder, cone, sphere, torus or bspline (any other surface). radius: of a
 cylinder or sphere; of a torus its minor radius (the fillet's); of a B-spline surface the
-median of its smallest radius of curvature over a grid of its parameters (0 where it is
-flat). The end radii: of a B-spline surface, the median smallest radius of curvature
-across each end of the parameter along which the surface is longer (a variable-radius
-fillet's two end radii); else the radius. (ax, ay, az): a plane's unit normal, the unit
+median radius of its sections: the circles through the lines of its parameter across it
+(the shorter way), which are the arcs a fillet is built of (its radius of curvature is
+not: where the radius varies fast, the surface twists and its largest curvature lies off
+the section), 0 where it is flat. The end radii: of a B-spline surface, the radii of its
+first and its last section (a variable-radius fillet's two end radii); else the radius. (ax, ay, az): a plane's unit normal, the unit
 axis of a cylinder, cone or torus, else 0. The half angle: of a cone, between its axis and
 its lines, from its normals (they all make the angle 90 - half angle with the axis).
+A B-spline surface's line ends with its radius profile: its m sections from one end to
+the other, each the centre (x, y, z) and the radius r of its circle, so that a fillet cell's end radius is scored against the radius where the cell
+ends, which need not be where the B-rep surface does.
 
 Usage: /usr/bin/python3 scripts/brep_geometry.py CADGEN_DIR OUTDIR [SET [NAME ...]]
   SET: a set of cadgen.py (dev, dev2, ...), 'sharp' or 'data'; default dev2.
@@ -57,6 +61,23 @@ def unit(v):
     return v / n if n > 0 else v
 
 
+def section_circle(points):
+    """(centre, radius) of the circle through points of one section across a blend, by
+    least squares in their plane; None where they are (nearly) on a line."""
+    c = points.mean(0)
+    _, sv, vt = np.linalg.svd(points - c)
+    if sv[1] <= 1e-9 * max(sv[0], 1e-300):
+        return None
+    q = (points - c) @ vt[:2].T
+    a = np.c_[2 * q, np.ones(len(q))]
+    x = np.linalg.lstsq(a, (q ** 2).sum(1), rcond=None)[0]
+    r2 = x[2] + x[0] ** 2 + x[1] ** 2
+    # a section bending by less than a degree or so per its radius is no arc to speak of
+    if r2 <= 0 or np.sqrt(r2) > 1e3 * np.linalg.norm(points[-1] - points[0]):
+        return None
+    return c + x[0] * vt[0] + x[1] * vt[1], float(np.sqrt(r2))
+
+
 def surface_geometry(s, kind):
     """(radius, end radius 0, end radius 1, axis, half angle in degrees) of surface s."""
     n = 15
@@ -71,6 +92,7 @@ def surface_geometry(s, kind):
     axis = np.zeros(3)
     half_angle = 0.0
     ends = (radius, radius)
+    profile = []
     if kind == "plane":
         axis = unit(normals[len(normals) // 2])
         radius, ends = 0.0, (0.0, 0.0)
@@ -95,13 +117,14 @@ def surface_geometry(s, kind):
         grid = pts.reshape(n, n, 3)
         along_u = np.linalg.norm(np.diff(grid, axis=0), axis=2).sum(0).mean()
         along_v = np.linalg.norm(np.diff(grid, axis=1), axis=2).sum(1).mean()
-        rg = r.reshape(n, n)
-        section = rg if along_u >= along_v else rg.T  # rows: stations along the surface
-        def median(row):
-            f = row[np.isfinite(row)]
-            return float(np.median(f)) if len(f) else 0.0
-        ends = (median(section[0]), median(section[-1]))
-    return radius, ends, axis, half_angle
+        pgrid = grid if along_u >= along_v else grid.transpose(1, 0, 2)  # rows: sections across
+        circles = [section_circle(row) for row in pgrid]
+        circles = [c for c in circles if c is not None]
+        if circles:
+            radius = float(np.median([c[1] for c in circles]))
+            ends = (circles[0][1], circles[-1][1])
+            profile = [(*c[0], c[1]) for c in circles]
+    return radius, ends, axis, half_angle, profile
 
 
 KINDS = {"Plane": "plane", "Cylinder": "cylinder", "Cone": "cone", "Sphere": "sphere", "Torus": "torus"}
@@ -112,9 +135,12 @@ def write_brep(outdir, name, surfaces):
     with open(os.path.join(outdir, name + ".brep"), "w") as f:
         for sid, cls, stype, s in surfaces:
             kind = KINDS.get(stype, "bspline")
-            radius, ends, axis, half_angle = surface_geometry(s, kind)
-            f.write("%d %d %s %.9g %.9g %.9g %.9g %.9g %.9g %.6g\n" % (
+            radius, ends, axis, half_angle, profile = surface_geometry(s, kind)
+            f.write("%d %d %s %.9g %.9g %.9g %.9g %.9g %.9g %.6g" % (
                 sid, cls, kind, radius, ends[0], ends[1], axis[0], axis[1], axis[2], half_angle))
+            if profile:
+                f.write(" %d" % len(profile) + "".join(" %.7g %.7g %.7g %.7g" % p for p in profile))
+            f.write("\n")
     print("%s: %d surfaces" % (name, len(surfaces)))
 
 

@@ -24,6 +24,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace scoring {
@@ -148,7 +149,44 @@ struct Brep_surface
   double radius = 0, end_radius[2] = {0, 0};
   K::Vector_3 axis = K::Vector_3(0, 0, 0);
   double half_angle_deg = 0;
+  // of a B-spline surface: its balls' centres from one end to the other with their radii
+  std::vector<K::Point_3> profile_centre;
+  std::vector<double> profile_radius;
 };
+
+// Where p projects onto the polyline of the section centres of surface b (linear beyond
+// its two ends: a fillet cell may end a little beyond the B-rep surface, in the corner
+// blend): the distance from p and the radius there, interpolated between the sections; its
+// radius and an infinite distance where it has no profile.
+inline std::pair<double, double> profile_projection(const Brep_surface& b, const K::Point_3& p)
+{
+  const std::size_t m = b.profile_centre.size();
+  double best = std::numeric_limits<double>::infinity(), radius = b.radius;
+  if(m < 2) return {best, radius};
+  for(std::size_t k = 0; k + 1 < m; ++k)
+  {
+    const K::Vector_3 d = b.profile_centre[k + 1] - b.profile_centre[k];
+    const double dd = CGAL::to_double(d.squared_length());
+    if(!(dd > 0)) continue;
+    double t = CGAL::to_double((p - b.profile_centre[k]) * d) / dd;
+    // within the segment, or beyond it only past the polyline's own ends
+    const double lo = k == 0 ? -std::numeric_limits<double>::infinity() : 0., hi = k + 2 == m ? std::numeric_limits<double>::infinity() : 1.;
+    t = std::clamp(t, lo, hi);
+    const double dist = CGAL::to_double(CGAL::squared_distance(p, b.profile_centre[k] + t * d));
+    if(dist < best)
+    {
+      best = dist;
+      radius = b.profile_radius[k] + t * (b.profile_radius[k + 1] - b.profile_radius[k]);
+    }
+  }
+  return {std::sqrt(best), radius};
+}
+
+// The radius of surface b where its balls are centred closest to p.
+inline double radius_near(const Brep_surface& b, const K::Point_3& p) { return profile_projection(b, p).second; }
+
+// The distance from p to the line of the section centres of surface b.
+inline double profile_distance(const Brep_surface& b, const K::Point_3& p) { return profile_projection(b, p).first; }
 
 // The surfaces of NAME.brep by id; empty if the file cannot be read.
 inline std::map<int, Brep_surface> read_brep(const std::string& path)
@@ -165,6 +203,14 @@ inline std::map<int, Brep_surface> read_brep(const std::string& path)
     if(ls >> id >> b.cls >> b.kind >> b.radius >> b.end_radius[0] >> b.end_radius[1] >> x >> y >> z >> b.half_angle_deg)
     {
       b.axis = K::Vector_3(x, y, z);
+      std::size_t m = 0;
+      double px, py, pz, r;
+      if(ls >> m)
+        for(std::size_t k = 0; k < m && (ls >> px >> py >> pz >> r); ++k)
+        {
+          b.profile_centre.emplace_back(px, py, pz);
+          b.profile_radius.push_back(r);
+        }
       out[id] = b;
     }
   }

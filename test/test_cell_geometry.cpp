@@ -450,8 +450,9 @@ TEST(CellGeometry, CreasesOfTheSharpBox)
 TEST(CellGeometry, EndRadiiOfVariableRadiusFillets)
 {
   // a plate whose every third edge has a fillet whose radius varies from 0.1 to 0.35
-  // (scripts/make_parts.py); the B-rep radii at both ends of each fillet surface, and
-  // those of the constant ones, from its B-rep model (data/fine_tapered.brep)
+  // (scripts/make_parts.py); the B-rep radii along each fillet surface (its sections'
+  // circles), and those of the constant ones, from its B-rep model (data/fine_tapered.brep):
+  // each end radius against the B-rep's radius where the cell's spine ends
   const auto brep = scoring::read_brep(std::string(SMPL_TEST_DATA_DIR) + "/fine_tapered.brep");
   ASSERT_FALSE(brep.empty());
   const Fitted_layout f = fitted_layout("fine_tapered");
@@ -469,12 +470,18 @@ TEST(CellGeometry, EndRadiiOfVariableRadiusFillets)
       continue;
     }
     ++variable;
-    // the spine may run either way along the surface
-    const double a0 = std::abs(g.end_radii[0]), a1 = std::abs(g.end_radii[1]);
-    const bool same = std::abs(a0 - e0) + std::abs(a1 - e1) < std::abs(a0 - e1) + std::abs(a1 - e0);
-    EXPECT_NEAR(a0, same ? e0 : e1, 0.06 * (same ? e0 : e1)) << "fillet " << c;
-    EXPECT_NEAR(a1, same ? e1 : e0, 0.06 * (same ? e1 : e0)) << "fillet " << c;
+    ASSERT_GE(g.spine.size(), 2u) << "fillet " << c;
+    ASSERT_GE(b->second.profile_centre.size(), 2u) << "surface " << b->first;
+    const double r0 = scoring::radius_near(b->second, g.spine.front()), r1 = scoring::radius_near(b->second, g.spine.back());
+    EXPECT_NEAR(std::abs(g.end_radii[0]), r0, 0.05 * r0) << "fillet " << c;
+    EXPECT_NEAR(std::abs(g.end_radii[1]), r1, 0.05 * r1) << "fillet " << c;
+    // the spine's ends lie on the surface's line of centres (within an edge or so)
+    const double h = 0.03; // the part's mesh size (scripts/make_parts.py)
+    EXPECT_LT(scoring::profile_distance(b->second, g.spine.front()), 2 * h) << "fillet " << c;
+    EXPECT_LT(scoring::profile_distance(b->second, g.spine.back()), 2 * h) << "fillet " << c;
     EXPECT_LE(std::abs(g.radius_range[0]), std::abs(g.radius_range[1]));
+    EXPECT_LE(std::abs(g.radius_range[0]), std::min(std::abs(g.end_radii[0]), std::abs(g.end_radii[1])));
+    EXPECT_GE(std::abs(g.radius_range[1]), std::max(std::abs(g.end_radii[0]), std::abs(g.end_radii[1])));
   }
   EXPECT_EQ(variable, 4u);
   EXPECT_EQ(constant, 8u);

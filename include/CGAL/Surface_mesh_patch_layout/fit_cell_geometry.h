@@ -161,15 +161,18 @@ struct Cell_geometry
   FT spine_length = 0; ///< the length of `spine`: the length of the fillet along its edge
   /// FILLET cells with a `blend_radius`: the ball radius at the first and the last point
   /// of the spine (signed as `blend_radius`). The local radius of each station is the one
-  /// whose ball centres gather closest across the fillet; where these radii change along
-  /// the spine by more than 5 % of the radius and three times the standard error of their
-  /// trend, the fillet is of variable radius and each end radius is a straight line
-  /// through the stations of the quarter of the spine next to it, taken at the end. Else
-  /// (and for a ring) both are `blend_radius`.
+  /// whose ball centres gather closest across the fillet, in the plane across the
+  /// direction in which the station's normals do not turn; where a line through these
+  /// radii (robust to outliers: stations that reach into a corner) changes along the spine
+  /// by more than 5 % of the radius, three times the stations' scatter about it and three
+  /// standard errors, the fillet is of variable radius and each end radius is a robust
+  /// line through the stations of the quarter of the spine next to it (at least four),
+  /// weighted down with their distance from the end, taken at the end. Else (and for a
+  /// ring) both are `blend_radius`.
   std::array<FT, 2> end_radii = {{0, 0}};
-  /// The smallest and the largest magnitude of the local radii along the spine of a
-  /// variable-radius fillet (each the median of three consecutive stations), signed as
-  /// `blend_radius`; both `blend_radius` for a constant one.
+  /// The smallest and the largest magnitude of the radii along the spine of a
+  /// variable-radius fillet (its end radii and the local radii, each the median of three
+  /// consecutive stations), signed as `blend_radius`; both `blend_radius` for a constant one.
   std::array<FT, 2> radius_range = {{0, 0}};
 };
 

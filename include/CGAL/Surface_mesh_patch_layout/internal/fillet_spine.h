@@ -4,6 +4,7 @@
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FILLET_SPINE_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FILLET_SPINE_H
 
+#include <CGAL/Surface_mesh_patch_layout/internal/radius_line.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/surface_fits.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
@@ -26,22 +27,12 @@ struct Fillet_spine
   std::vector<Vec3> points; // from one end to the other; a closed spine repeats its first point last
   double length = 0;        // of that polyline
   bool closed = false;
-  // signed as the blend radius (positive: convex): of a variable-radius fillet, lines
-  // through the stations' radii at its ends, and the range of those radii (smoothed over
-  // three stations); of a constant one, the fitted radius
+  // signed as the blend radius (positive: convex): of a variable-radius fillet, robust
+  // lines through the stations' radii next to its ends, taken at the ends, and the range
+  // of those and of the stations' radii (smoothed over three stations); of a constant one,
+  // the fitted radius
   double radius_at_start = 0, radius_at_end = 0;
   double min_radius = 0, max_radius = 0;
-};
-
-// A straight line r(x) fitted by weighted least squares to the points added.
-struct Weighted_line
-{
-  double sw = 0, sx = 0, sr = 0, sxx = 0, sxr = 0;
-  void add(double x, double r, double w) { sw += w; sx += w * x; sr += w * r; sxx += w * x * x; sxr += w * x * r; }
-  double determinant() const { return sw * sxx - sx * sx; }
-  // 0 where the abscissae are too close together (the determinant below `relative` sw sxx)
-  double slope(double relative) const { return determinant() > relative * sw * sxx ? (sw * sxr - sx * sr) / determinant() : 0.; }
-  double intercept(double slope) const { return (sr - slope * sx) / sw; }
 };
 
 // The local radius of a short piece of a fillet of tangent `t`: the signed r for which
@@ -170,13 +161,25 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
       used.push_back(k);
     }
   if(used.empty()) return spine;
-  // the local radii, across the direction from the station before to the one after
+  // the local radii, across the direction of the spine at each station: the direction in
+  // which the station's normals do not turn (a fillet's normals turn across it only), where
+  // they turn clearly more in both others; else the direction from the station before to
+  // the one after, which on a fillet whose radius varies leans off the spine, as its
+  // points move out with the radius
   for(std::size_t u = 0; u < used.size(); ++u)
   {
     Station& st = at[used[u]];
     const std::size_t before = u > 0 ? used[u - 1] : (spine.closed ? used.back() : used[u]);
     const std::size_t after = u + 1 < used.size() ? used[u + 1] : (spine.closed ? used.front() : used[u]);
-    const Vec3 tangent = normalized(at[after].point_mean - at[before].point_mean);
+    Vec3 tangent = normalized(at[after].point_mean - at[before].point_mean);
+    if(st.p.size() >= 4)
+    {
+      std::array<double, 3> values;
+      std::array<Vec3, 3> vectors;
+      moment_eigenvectors(st.n, st.w, weighted_mean(st.n, st.w), values, vectors);
+      if(values[1] > 4 * values[0] && squared_norm(vectors[0]) > 0.5)
+        tangent = dot(vectors[0], tangent) < 0 ? -normalized(vectors[0]) : normalized(vectors[0]);
+    }
     if(st.p.size() >= 4 && squared_norm(tangent) > 0.5) st.radius = local_blend_radius(st.p, st.n, st.w, tangent);
     // a radius of the other side or far from the fitted one is not this fillet's section
     if(st.radius * signed_radius <= 0 || std::abs(st.radius) > 4 * std::abs(signed_radius) ||
@@ -184,36 +187,28 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
       st.radius = 0;
   }
   // Whether the radius varies along the fillet: a line through the stations' radii (over
-  // the distance along the stations' mean points) whose change over the fillet is more
-  // than 5 % of the radius and three times its standard error. A ring, a short fillet and
-  // one whose radii show no trend beyond their scatter have the fitted constant radius.
+  // the distance along the stations' mean points), robust to the stations that reach into
+  // a corner blend, whose change over the fillet is more than 5 % of the radius and three
+  // times the stations' scatter about it, and its slope more than three standard errors. A
+  // ring, a short fillet and one whose radii show no trend beyond their scatter have the
+  // fitted constant radius.
   bool variable = false;
   if(!spine.closed)
   {
-    Weighted_line line;
+    std::vector<Radius_sample> radii;
     double x = 0;
-    std::size_t n_radii = 0;
-    std::vector<std::array<double, 3>> xrw; // distance, radius, weight
     for(std::size_t u = 0; u < used.size(); ++u)
     {
       if(u > 0) x += distance(at[used[u - 1]].point_mean, at[used[u]].point_mean);
       const Station& st = at[used[u]];
-      if(st.radius == 0) continue;
-      xrw.push_back({{x, st.radius, st.weight}});
-      line.add(x, st.radius, st.weight);
-      ++n_radii;
+      if(st.radius != 0) radii.push_back({x, st.radius, st.weight});
     }
-    if(n_radii >= 3 && line.determinant() > 1e-12 * line.sw * line.sxx)
-    {
-      const double slope = line.slope(1e-12), intercept = line.intercept(slope);
-      double residual = 0;
-      for(const auto& e : xrw) residual += e[2] * (e[1] - intercept - slope * e[0]) * (e[1] - intercept - slope * e[0]);
-      // the standard error of the slope, the stations counted as independent samples
-      const double variance = residual / line.sw * double(n_radii) / double(n_radii - 2);
-      const double spread = (line.sxx - line.sx * line.sx / line.sw) / line.sw; // of the distances
-      const double slope_error = std::sqrt(variance / (spread * double(n_radii)));
-      variable = std::abs(slope) * x > 0.05 * std::abs(signed_radius) && std::abs(slope) > 3 * slope_error;
-    }
+    // the stations' scatter about the line is the error of a station's radius, which along
+    // a coarse fillet is not independent from one station to the next
+    const Radius_line line = fit_radius_line(radii);
+    const double change = std::abs(line.slope) * x;
+    variable = line.valid && change > 0.05 * std::abs(signed_radius) && change > 3 * line.scatter &&
+               std::abs(line.slope) > 3 * line.slope_error;
   }
   auto radius_of = [&](const Station& st) { return variable && st.radius != 0 ? st.radius : signed_radius; };
   auto centre_of = [&](const Station& st) { return st.point_mean - st.normal_mean * radius_of(st); };
@@ -232,46 +227,48 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
   for(std::size_t k = 1; k < spine.points.size(); ++k) arc[k] = arc[k - 1] + distance(spine.points[k - 1], spine.points[k]);
   spine.length = arc.back();
 
-  // the radius along the spine: stations with a radius of their own, at their arc length
-  const std::size_t offset = spine.closed ? 0 : 1; // the station points after the start point
-  std::vector<std::pair<double, double>> radius_at; // (arc length, radius), weighted by the station's weight
-  std::vector<double> weight;
-  for(std::size_t u = 0; u < used.size(); ++u)
-    if(at[used[u]].radius != 0)
-    {
-      radius_at.emplace_back(arc[u + offset], at[used[u]].radius);
-      weight.push_back(at[used[u]].weight);
-    }
   spine.radius_at_start = spine.radius_at_end = spine.min_radius = spine.max_radius = signed_radius;
-  if(!variable || radius_at.empty()) return spine;
-  // smoothed over three consecutive stations (the median), so that one station's noise is no range
-  std::vector<double> smooth(radius_at.size());
-  for(std::size_t k = 0; k < radius_at.size(); ++k)
-  {
-    double a = radius_at[k > 0 ? k - 1 : k].second, b = radius_at[k].second,
-           c = radius_at[k + 1 < radius_at.size() ? k + 1 : k].second;
-    smooth[k] = (std::max)((std::min)(a, b), (std::min)((std::max)(a, b), c));
-  }
-  spine.min_radius = *std::min_element(smooth.begin(), smooth.end());
-  spine.max_radius = *std::max_element(smooth.begin(), smooth.end());
-  if(spine.min_radius < 0) std::swap(spine.min_radius, spine.max_radius); // by magnitude for a concave fillet
-  // at each end, a line r(s) through the radii of the stations of the quarter of the
-  // spine next to it (at least two), by weighted least squares, taken at the end: a
-  // variable radius need not vary linearly over the whole fillet
-  auto line_at = [&](double end) {
-    std::vector<std::pair<double, std::size_t>> by_distance;
-    for(std::size_t k = 0; k < radius_at.size(); ++k) by_distance.emplace_back(std::abs(radius_at[k].first - end), k);
-    std::sort(by_distance.begin(), by_distance.end());
-    Weighted_line line;
-    for(std::size_t m = 0; m < by_distance.size() && (m < 2 || by_distance[m].first <= 0.25 * spine.length); ++m)
-    {
-      const std::size_t k = by_distance[m].second;
-      line.add(radius_at[k].first - end, radius_at[k].second, weight[k]);
-    }
-    return line.intercept(line.slope(1e-9)); // the line at x = 0, the end
+  if(!variable) return spine;
+  // the radius along the spine: the stations with a radius of their own at their arc
+  // length; at each end a robust line through those of the quarter of the spine next to it
+  // (at least four), weighted down with the distance from the end (tricube), taken at the
+  // end: a variable radius need not vary linearly over the whole fillet, and a smooth law
+  // flattens towards its ends
+  const std::size_t offset = spine.closed ? 0 : 1; // the station points after the start point
+  std::vector<Radius_sample> radii;
+  for(std::size_t u = 0; u < used.size(); ++u)
+    if(at[used[u]].radius != 0) radii.push_back({arc[u + offset], at[used[u]].radius, at[used[u]].weight});
+  if(radii.empty()) return spine;
+  auto radius_at_end = [&](double end) {
+    std::vector<double> d;
+    for(const Radius_sample& r : radii) d.push_back(std::abs(r.x - end));
+    std::vector<double> sorted = d;
+    std::sort(sorted.begin(), sorted.end());
+    const double reach = (std::max)(0.25 * spine.length, sorted[(std::min)(std::size_t(3), sorted.size() - 1)]) * (1 + 1e-9);
+    std::vector<Radius_sample> near;
+    for(std::size_t k = 0; k < radii.size(); ++k)
+      if(d[k] <= reach)
+      {
+        const double v = 1 - std::pow(d[k] / reach, 3);
+        near.push_back({radii[k].x - end, radii[k].r, radii[k].w * v * v * v});
+      }
+    const Radius_line line = fit_radius_line(near);
+    return line.valid ? line(0.) : signed_radius;
   };
-  spine.radius_at_start = line_at(0.);
-  spine.radius_at_end = line_at(spine.length);
+  spine.radius_at_start = radius_at_end(0.);
+  spine.radius_at_end = radius_at_end(spine.length);
+  // the range: the end radii and the stations' radii, each the median of three consecutive
+  // stations, so that one station's noise is no range
+  spine.min_radius = (std::min)(spine.radius_at_start, spine.radius_at_end);
+  spine.max_radius = (std::max)(spine.radius_at_start, spine.radius_at_end);
+  for(std::size_t k = 0; k < radii.size(); ++k)
+  {
+    const double a = radii[k > 0 ? k - 1 : k].r, b = radii[k].r, c = radii[k + 1 < radii.size() ? k + 1 : k].r;
+    const double median = (std::max)((std::min)(a, b), (std::min)((std::max)(a, b), c));
+    spine.min_radius = (std::min)(spine.min_radius, median);
+    spine.max_radius = (std::max)(spine.max_radius, median);
+  }
+  if(spine.min_radius < 0) std::swap(spine.min_radius, spine.max_radius); // by magnitude for a concave fillet
   return spine;
 }
 
