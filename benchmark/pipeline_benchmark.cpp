@@ -124,6 +124,7 @@ struct Part
   Mesh work; // a copy of `mesh` for the stages that cut it
   std::vector<std::size_t> cut_cell;       // per face of `work` once cut: its cell
   std::vector<PL::Cell_type> cut_type;     // and that cell's type
+  std::size_t cut_cells = 0;               // the number of cells
   // the same part as a soup, and as a mesh built from the soup in spatial order
   std::vector<K::Point_3> soup_points, work_points;
   std::vector<std::array<std::size_t, 3>> soup_triangles, work_triangles;
@@ -189,9 +190,9 @@ std::unique_ptr<Part> load(const std::string& path)
 // The whole pipeline as the tool and the README run it: the face curvatures once, for
 // every step; on the mesh it cuts (a fresh copy of the part, made outside the measurement).
 // With CGAL::Parallel_if_available_tag the stages that have a parallel mode use it (the
-// tool's setting); with CGAL::Sequential_tag, one core.
+// tool's setting); with CGAL::Sequential_tag, one core. Returns the number of cells.
 template <class ConcurrencyTag>
-void whole_pipeline(Mesh& m)
+std::size_t whole_pipeline(Mesh& m)
 {
   const auto tag = CGAL::parameters::concurrency_tag(ConcurrencyTag());
   // in single precision, as the tool keeps them
@@ -207,6 +208,18 @@ void whole_pipeline(Mesh& m)
   auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
   PL::split_along_patch_layout(m, g, layout, patch, type, source);
   benchmark::DoNotOptimize(m.number_of_faces());
+  return layout.cells.size();
+}
+
+// The cells of cut mesh q.work (its f:patch and f:type maps) as the fit stages read them.
+void keep_cut_cells(Part& q, std::size_t number_of_cells)
+{
+  const auto patch = q.work.property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+  const auto type = q.work.property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+  q.cut_cell.assign(q.work.number_of_faces(), 0);
+  q.cut_type.assign(q.work.number_of_faces(), PL::Cell_type::FACE_PATCH);
+  for(auto f : q.work.faces()) { q.cut_cell[f.idx()] = patch[f]; q.cut_type[f.idx()] = type[f]; }
+  q.cut_cells = number_of_cells;
 }
 
 double mean_edge_length(const Mesh& m)
@@ -401,20 +414,24 @@ int main(int argc, char** argv)
       benchmark::DoNotOptimize(m.number_of_faces());
     }, true, fresh_copy);
     // the geometry of the cells of the cut mesh (the cut itself not timed)
-    register_stage("8_fit_cell_geometry", p, [](Part& q) {
+    auto fit_cells = [](Part& q) {
       const auto fim = get(boost::face_index, q.work);
       const auto cells = PL::fit_cell_geometry(q.work, boost::make_iterator_property_map(q.cut_cell.begin(), fim),
-                                               boost::make_iterator_property_map(q.cut_type.begin(), fim), q.layout.cells.size());
+                                               boost::make_iterator_property_map(q.cut_type.begin(), fim), q.cut_cells);
       benchmark::DoNotOptimize(cells.data());
-    }, true, [](Part& q) {
+    };
+    register_stage("8_fit_cell_geometry", p, fit_cells, true, [](Part& q) {
       q.work = q.mesh;
       auto patch = q.work.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
       auto type = q.work.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
       auto source = q.work.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
       PL::split_along_patch_layout(q.work, q.graph, q.layout, patch, type, source);
-      q.cut_cell.assign(q.work.number_of_faces(), 0);
-      q.cut_type.assign(q.work.number_of_faces(), PL::Cell_type::FACE_PATCH);
-      for(auto f : q.work.faces()) { q.cut_cell[f.idx()] = patch[f]; q.cut_type[f.idx()] = type[f]; }
+      keep_cut_cells(q, q.layout.cells.size());
+    });
+    // the same on the part cut as the pipeline in spatial order cuts it, to set beside that pipeline
+    register_stage("8_fit_cell_geometry_spatial_order", p, fit_cells, true, [](Part& q) {
+      q.work = q.spatial;
+      keep_cut_cells(q, whole_pipeline<CGAL::Sequential_tag>(q.work));
     });
     register_stage("all_whole_pipeline", p, [](Part& q) { whole_pipeline<CGAL::Sequential_tag>(q.work); }, true, fresh_copy);
     // the same on the part stored in spatial order (sort_polygon_soup_spatially), and
