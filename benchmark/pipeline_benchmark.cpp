@@ -428,11 +428,20 @@ int main(int argc, char** argv)
       PL::split_along_patch_layout(q.work, q.graph, q.layout, patch, type, source);
       keep_cut_cells(q, q.layout.cells.size());
     });
-    // the same on the part cut as the pipeline in spatial order cuts it, to set beside that pipeline
-    register_stage("8_fit_cell_geometry_spatial_order", p, fit_cells, true, [](Part& q) {
+    // the same on the part cut as the pipeline in spatial order cuts it, to set beside that
+    // pipeline; and with the cells fitted in parallel, on every core (as the tool runs it)
+    auto cut_in_spatial_order = [](Part& q) {
       q.work = q.spatial;
       keep_cut_cells(q, whole_pipeline<CGAL::Sequential_tag>(q.work));
-    });
+    };
+    register_stage("8_fit_cell_geometry_spatial_order", p, fit_cells, true, cut_in_spatial_order);
+    register_stage("8_fit_cell_geometry_spatial_order_parallel", p, [](Part& q) {
+      const auto fim = get(boost::face_index, q.work);
+      const auto cells = PL::fit_cell_geometry(q.work, boost::make_iterator_property_map(q.cut_cell.begin(), fim),
+                                               boost::make_iterator_property_map(q.cut_type.begin(), fim), q.cut_cells,
+                                               CGAL::parameters::concurrency_tag(CGAL::Parallel_if_available_tag()));
+      benchmark::DoNotOptimize(cells.data());
+    }, true, cut_in_spatial_order);
     register_stage("all_whole_pipeline", p, [](Part& q) { whole_pipeline<CGAL::Sequential_tag>(q.work); }, true, fresh_copy);
     // the same on the part stored in spatial order (sort_polygon_soup_spatially), and
     // the cost of that sort

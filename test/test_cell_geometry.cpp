@@ -511,3 +511,37 @@ TEST(CellGeometry, FacePatchesThatReachIntoBlendsAreTheirPlanes)
   EXPECT_EQ(planes, 9u);
   EXPECT_TRUE(reaches_into_a_blend) << "no wall reaches into the cut-open blends: the test tests nothing";
 }
+
+#ifdef CGAL_LINKED_WITH_TBB
+TEST(CellGeometry, ParallelEqualsSequential)
+{
+  // every cell is fitted on its own: the same results in either mode, bit for bit
+  const Fitted_layout f = fitted_layout("fine_tapered");
+  const auto patch = f.cut.property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+  const auto type = f.cut.property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+  const std::vector<Geometry> par = PL::fit_cell_geometry(f.cut, patch, type, f.run.layout.cells.size(),
+                                                          CGAL::parameters::concurrency_tag(CGAL::Parallel_tag()));
+  ASSERT_EQ(par.size(), f.cells.size());
+  for(std::size_t c = 0; c < par.size(); ++c)
+  {
+    const Geometry &a = par[c], &b = f.cells[c];
+    EXPECT_EQ(a.type, b.type) << c;
+    EXPECT_EQ(a.surface, b.surface) << c;
+    EXPECT_EQ(a.point, b.point) << c;
+    EXPECT_EQ(a.axis, b.axis) << c;
+    EXPECT_EQ(a.radius, b.radius) << c;
+    EXPECT_EQ(a.rms_distance, b.rms_distance) << c;
+    EXPECT_EQ(a.blend_radius, b.blend_radius) << c;
+    EXPECT_EQ(a.end_radii, b.end_radii) << c;
+    EXPECT_EQ(a.radius_range, b.radius_range) << c;
+    EXPECT_EQ(a.spine, b.spine) << c;
+    EXPECT_EQ(a.joined_faces, b.joined_faces) << c;
+    ASSERT_EQ(a.neighbors.size(), b.neighbors.size()) << c;
+    for(std::size_t k = 0; k < a.neighbors.size(); ++k)
+    {
+      EXPECT_EQ(a.neighbors[k].cell, b.neighbors[k].cell) << c;
+      EXPECT_EQ(a.neighbors[k].length, b.neighbors[k].length) << c;
+    }
+  }
+}
+#endif

@@ -505,7 +505,8 @@ std::vector<Cell_geometry> cell_geometry(const Mesh& result, const Layout& layou
   }
   const auto fim = get(boost::face_index, result);
   return PL::fit_cell_geometry(result, boost::make_iterator_property_map(cell.begin(), fim),
-                               boost::make_iterator_property_map(cell_type.begin(), fim), layout.cells.size());
+                               boost::make_iterator_property_map(cell_type.begin(), fim), layout.cells.size(),
+                               CGAL::parameters::concurrency_tag(CGAL::Parallel_if_available_tag()));
 }
 
 // The radius of every cell that has one, for the HTML report (NaN: none): of a fillet or

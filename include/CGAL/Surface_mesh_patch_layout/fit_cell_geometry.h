@@ -21,12 +21,21 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <CGAL/tags.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#endif
 
 namespace CGAL {
 namespace Surface_mesh_patch_layout {
@@ -256,6 +265,11 @@ point (a corner where several blends meet).
       vertices of a mesh of the primitive and its noise, below that of a face with
       curvature the primitives do not have}
   \cgalParamNEnd
+  \cgalParamNBegin{concurrency_tag}
+    \cgalParamDescription{fits the cells in parallel with TBB, the largest first; the result is the same}
+    \cgalParamType{`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`}
+    \cgalParamDefault{`CGAL::Sequential_tag`}
+  \cgalParamNEnd
   \cgalParamNBegin{vertex_point_map, face_index_map, geom_traits}
     \cgalParamDescription{as in `CGAL::Polygon_mesh_processing`}
   \cgalParamNEnd
@@ -279,6 +293,8 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
   typedef typename Graph_traits::face_descriptor face_descriptor;
 
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
   const char* where = "fit_cell_geometry";
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm));
   // the cut of split_along_patch_layout() may leave faces of zero area: they weigh nothing
@@ -364,8 +380,14 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     for(std::size_t k = 0; k < 2 && k < faces_beside.size(); ++k) cell.joined_faces[k] = faces_beside[k].second;
   }
 
-  std::vector<std::size_t> slot(num_vertices(tm), std::size_t(-1)); // a vertex's sample in the current cell
-  std::vector<vertex_descriptor> vertex_of(num_vertices(tm));
+  // what fitting one cell writes besides its Cell_geometry: one per thread
+  struct Workspace
+  {
+    std::vector<std::size_t> slot;             // a vertex's sample in the current cell
+    std::vector<vertex_descriptor> vertex_of;  // the vertex of a vertex index
+    Surface_samples inner;                     // the samples inside the cell (inner_samples())
+    explicit Workspace(std::size_t n) : slot(n, std::size_t(-1)), vertex_of(n) {}
+  };
   auto unit_normal = [&](face_descriptor f) {
     const auto hf = halfedge(f, tm);
     const Vec3 a = point(source(hf, tm));
@@ -391,10 +413,10 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
   // whether each sample of cell c (`used`: the vertex indices of the samples) is inside
   // it: at its boundary a vertex normal averages the faces of one side only and leans
   // into the cell by half a face's turn
-  auto interior_samples = [&](const std::vector<std::size_t>& used, std::size_t c) {
+  auto interior_samples = [&](const std::vector<std::size_t>& used, std::size_t c, const Workspace& ws) {
     std::vector<bool> interior(used.size(), true);
     for(std::size_t k = 0; k < used.size(); ++k)
-      for(auto hd : halfedges_around_target(halfedge(vertex_of[used[k]], tm), tm))
+      for(auto hd : halfedges_around_target(halfedge(ws.vertex_of[used[k]], tm), tm))
       {
         const face_descriptor g = face(hd, tm);
         if(g == Graph_traits::null_face() || get(face_patch, g) != c) { interior[k] = false; break; }
@@ -402,8 +424,8 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     return interior;
   };
   // the samples inside the cell; all of them where too few are inside
-  Surface_samples inner;
-  auto inner_samples = [&](const Surface_samples& s, const std::vector<bool>& interior) -> const Surface_samples& {
+  auto inner_samples = [&](const Surface_samples& s, const std::vector<bool>& interior, Workspace& ws) -> const Surface_samples& {
+    Surface_samples& inner = ws.inner;
     inner = Surface_samples();
     for(std::size_t k = 0; k < interior.size(); ++k)
     {
@@ -414,11 +436,12 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     }
     return inner.point.size() >= 8 ? inner : s;
   };
-  // the spine of fillet c from its samples (`slot` holds their indices): its ends are the
+  // the spine of fillet c from its samples (`ws.slot` holds their indices): its ends are the
   // runs of its longest boundary loop beside cells other than the two it joins, the two
   // longest groups of consecutive such runs; a fillet whose longest loop has none is a ring
   auto spine_of_fillet = [&](std::size_t c, const Surface_samples& s, const std::vector<bool>& interior,
-                             const std::array<std::size_t, 2>& joined, double radius) {
+                             const std::array<std::size_t, 2>& joined, double radius, const Workspace& ws) {
+    const std::vector<std::size_t>& slot = ws.slot;
     std::vector<std::pair<std::size_t, std::size_t>> cell_edges;
     for(face_descriptor fd : faces_of(c))
       for(auto hd : halfedges_around_face(halfedge(fd, tm), tm))
@@ -452,10 +475,11 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     return fillet_spine(s, interior.empty() ? std::vector<bool>(s.point.size(), true) : interior, cell_edges, start, finish,
                         radius, (std::max)(0.5 * std::abs(radius), 2 * h));
   };
-  for(std::size_t c = 0; c < number_of_cells; ++c)
-  {
+  // fits cell c: writes out[c] only
+  auto fit_cell = [&](std::size_t c, Workspace& ws) {
+    std::vector<std::size_t>& slot = ws.slot;
     Cell_geometry<GT>& cell = out[c];
-    if(faces_of(c).empty()) continue;
+    if(faces_of(c).empty()) return;
 
     Surface_samples s;
     const std::size_t nf = faces_of(c).size();
@@ -484,7 +508,7 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
         {
           k = s.point.size();
           used.push_back(get(vim, v));
-          vertex_of[get(vim, v)] = v;
+          ws.vertex_of[get(vim, v)] = v;
           s.point.push_back(point(v));
           s.point_weight.push_back(0.);
           s.point_normal.push_back(Vec3());
@@ -572,8 +596,8 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     std::vector<bool> interior;
     if(blend || simple < 0)
     {
-      interior = interior_samples(used, c);
-      spine_samples = &inner_samples(s, interior);
+      interior = interior_samples(used, c, ws);
+      spine_samples = &inner_samples(s, interior, ws);
     }
     if(spine_samples && !(blend && round && quality(fits[simple]) <= 0.25 * tolerance))
     {
@@ -618,14 +642,36 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     }
     if(type == Cell_type::FILLET && cell.blend_radius != 0)
     {
-      const Fillet_spine spine = spine_of_fillet(c, s, interior, cell.joined_faces, cell.blend_radius);
+      const Fillet_spine spine = spine_of_fillet(c, s, interior, cell.joined_faces, cell.blend_radius, ws);
       for(const Vec3& p : spine.points) cell.spine.push_back(to_point(p));
       cell.spine_length = spine.length;
       cell.end_radii = {{spine.radius_at_start, spine.radius_at_end}};
       cell.radius_range = {{spine.min_radius, spine.max_radius}};
     }
     for(std::size_t v : used) slot[v] = std::size_t(-1);
+  };
+  // the cells are independent: in parallel, the largest first, as they come free, each
+  // thread with a workspace of its own; the result is the same in either mode
+#ifdef CGAL_LINKED_WITH_TBB
+  if(std::is_convertible<Concurrency_tag, CGAL::Parallel_tag>::value)
+  {
+    std::vector<std::size_t> order(number_of_cells);
+    for(std::size_t c = 0; c < number_of_cells; ++c) order[c] = c;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return faces_of(a).size() > faces_of(b).size(); });
+    tbb::enumerable_thread_specific<Workspace> workspaces([&]() { return Workspace(num_vertices(tm)); });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, number_of_cells, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      Workspace& ws = workspaces.local();
+      for(std::size_t i = r.begin(); i != r.end(); ++i) fit_cell(order[i], ws);
+    });
+    return out;
   }
+#else
+  static_assert(!std::is_convertible<Concurrency_tag, CGAL::Parallel_tag>::value,
+                "CGAL::Parallel_tag requested but TBB is not linked");
+#endif
+  Workspace ws(num_vertices(tm));
+  for(std::size_t c = 0; c < number_of_cells; ++c) fit_cell(c, ws);
   return out;
 }
 
