@@ -214,8 +214,9 @@ std::size_t whole_pipeline(Mesh& m)
 // The cells of cut mesh q.work (its f:patch and f:type maps) as the fit stages read them.
 void keep_cut_cells(Part& q, std::size_t number_of_cells)
 {
-  const auto patch = q.work.property_map<Mesh::Face_index, std::size_t>("f:patch").first;
-  const auto type = q.work.property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+  // add_property_map returns the existing maps (property_map() returns a pair before CGAL 6, an optional after)
+  const auto patch = q.work.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+  const auto type = q.work.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
   q.cut_cell.assign(q.work.number_of_faces(), 0);
   q.cut_type.assign(q.work.number_of_faces(), PL::Cell_type::FACE_PATCH);
   for(auto f : q.work.faces()) { q.cut_cell[f.idx()] = patch[f]; q.cut_type[f.idx()] = type[f]; }

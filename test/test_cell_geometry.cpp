@@ -517,9 +517,11 @@ TEST(CellGeometry, ParallelEqualsSequential)
 {
   // every cell is fitted on its own: the same results in either mode, bit for bit
   const Fitted_layout f = fitted_layout("fine_tapered");
-  const auto patch = f.cut.property_map<Mesh::Face_index, std::size_t>("f:patch").first;
-  const auto type = f.cut.property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
-  const std::vector<Geometry> par = PL::fit_cell_geometry(f.cut, patch, type, f.run.layout.cells.size(),
+  Mesh cut = f.cut;
+  // the cut's maps (add_property_map returns the existing one)
+  const auto patch = cut.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+  const auto type = cut.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+  const std::vector<Geometry> par = PL::fit_cell_geometry(cut, patch, type, f.run.layout.cells.size(),
                                                           CGAL::parameters::concurrency_tag(CGAL::Parallel_tag()));
   ASSERT_EQ(par.size(), f.cells.size());
   for(std::size_t c = 0; c < par.size(); ++c)
