@@ -27,6 +27,10 @@
 
 #if defined(__unix__)
 #include <sys/resource.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
 #endif
 
 #include <chrono>
@@ -36,6 +40,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -471,6 +476,17 @@ void write_curves(Json_writer& j, const Feature_graph& g, const std::vector<Feat
   j.end_array();
 }
 
+// The number of threads the parallel stages may use (--threads, else every core; one
+// without TBB).
+std::size_t threads_in_use()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+#else
+  return 1;
+#endif
+}
+
 // Peak resident memory of the process so far, in MB (0 where unknown).
 double peak_memory_mb()
 {
@@ -740,6 +756,7 @@ void write_report(const std::string& path, const Tool_options& o, const tool::Re
   j.field("convolution_support", 0.5);
   j.field("node_split_angle", 120.);
   j.field("sharpness_angle", o.sharpness_angle);
+  j.field("threads", (unsigned long)threads_in_use());
   j.end_object();
   write_feature_graph(j, fg.graph);
   j.key("patch_layout").begin_object();
@@ -846,6 +863,14 @@ int main(int argc, char** argv)
   {
     const Tool_options o = parse_tool_options(argc, argv);
     if(o.help) { std::cout << usage_text(); return 0; }
+#ifdef CGAL_LINKED_WITH_TBB
+    // at most --threads threads for every parallel stage, for the whole run
+    std::optional<tbb::global_control> limit;
+    if(o.threads) limit.emplace(tbb::global_control::max_allowed_parallelism, *o.threads);
+#else
+    if(o.threads && *o.threads > 1 && !o.quiet)
+      std::cerr << "warning: built without TBB: every stage runs on one thread\n";
+#endif
     return run(o);
   }
   catch(const Usage_error& e)

@@ -36,6 +36,7 @@ struct Tool_options
   bool no_refine = false;            // --no-refine
   bool refine = false;               // --refine
   bool quiet = false;                // --quiet
+  std::optional<std::size_t> threads; // --threads (default: every core)
   bool help = false;
 };
 
@@ -44,7 +45,7 @@ inline const char* usage_text()
   return
     "usage: patch_layout INPUT [-o OUTPUT.ply] [--report REPORT.json] [--curves CURVES.polylines.txt]\n"
     "                    [--html REPORT.html] [--tau X] [--t X] [--sharpness-angle DEG] [--smoothing-steps N] [--no-cut] [--[no-]refine]\n"
-    "                    [--quiet] [--help] [--curvature CURV.ply] [--raw-feature-curves] [--curvature-radius R]\n"
+    "                    [--quiet] [--threads N] [--help] [--curvature CURV.ply] [--raw-feature-curves] [--curvature-radius R]\n"
     "\n"
     "Computes the patch layout of the triangle mesh INPUT (OFF, OBJ, PLY or STL).\n"
     "\n"
@@ -60,6 +61,8 @@ inline const char* usage_text()
     "  --refine                refine INPUT first in any case (a mesh with two or three triangles\n"
     "                          across its fillets)\n"
     "  --quiet                 print nothing but errors (no progress, warnings or summary)\n"
+    "  --threads N             run the parallel stages on at most N threads (default: every core;\n"
+    "                          the layout is the same for any N)\n"
     "  --report REPORT.json    counts, parameters and timings as JSON\n"
     "  --html REPORT.html      one self-contained page (no network): the cut mesh in a 3-D view\n"
     "                          (rotate, zoom, click a cell: its type, area, radius, neighbours)\n"
@@ -129,6 +132,11 @@ inline Tool_options parse_tool_options(int argc, char** argv)
     else if(a == "--no-refine") o.no_refine = true;
     else if(a == "--refine") o.refine = true;
     else if(a == "--quiet") o.quiet = true;
+    else if(a == "--threads")
+    {
+      o.threads = parse_count(a, need_value(i));
+      if(*o.threads == 0) throw Usage_error("--threads expects at least 1 thread");
+    }
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
     else if(o.input.empty()) o.input = a;
     else throw Usage_error("more than one input file: '" + o.input + "' and '" + a + "'");
