@@ -71,6 +71,15 @@ def step_block():
     occ.synchronize()
 
 
+def obround_plate(length, radius, thickness, hole, r):
+    """A slot-shaped plate whose half-cylinder ends run on tangentially into its flat sides,
+    a hole at each end; top outline filleted, bottom outline and hole rims sharp."""
+    v = cadgen.extrude_outline(cadgen.obround(0, length, 0, radius), thickness)
+    v = cadgen.cut([(3, v)], [cadgen.vcyl(0, 0, -1, thickness + 1, hole), cadgen.vcyl(length, 0, -1, thickness + 1, hole)])[0][1]
+    outline = lambda P: np.all(np.hypot(P[:, 0] - np.clip(P[:, 0], 0, length), P[:, 1]) > radius - EPS)
+    cadgen.fillet(v, cadgen.curves_where(v, cadgen.all_of(cadgen.at_z(thickness), outline)), r)
+
+
 PARTS = [
     ("l_bracket_inner", lambda: l_bracket_inner(0.3), 0.05, 0.3, {}),
     ("l_bracket_inner_noisy", lambda: l_bracket_inner(0.3), 0.05, 0.3, {"variant": "noisy", "noise": 0.05 * 0.05}),
@@ -82,6 +91,7 @@ PARTS = [
     ("filleted_hexagonal_prism", lambda: filleted_hexagonal_prism(0.25), 0.05, 0.25, {}),
     ("step_block", step_block, 0.06, None, {}),
     ("step_block_coarse", step_block, 0.15, None, {"variant": "coarse"}),
+    ("small_obround_plate", lambda: obround_plate(2.0, 0.8, 0.5, 0.3, 0.15), 0.04, 0.15, {}),
 ]
 
 if __name__ == "__main__":

@@ -232,6 +232,54 @@ TEST(CreasesInLayout, FilletsMeetAtASeamWhereACreaseRunsIntoThem)
   expect_every_surface_matched(p, r, 0.97);
 }
 
+TEST(CreasesInLayout, RoundedEndsAreFacesThatMeetTheSidesAtTangentSeams)
+{
+  // small_obround_plate: a plate 0.5 thick around the segment (0, 0)-(2, 0) with
+  // half-cylinder ends of radius 0.8 that run on tangentially into its flat sides, a hole
+  // of radius 0.3 at each end, the top outline filleted (radius 0.15), the bottom outline
+  // and the hole rims sharp. Each end turns half a turn: a face of the part, not a blend
+  // between the sides, and nothing lies between it and a side but a tangent seam (the
+  // vertical B-rep edges at x = 0 and x = 2, y = +-0.8, below the fillet).
+  const cad::Part p = cad::load("small_obround_plate");
+  const cad::Pipeline_run r = cad::layout_of(p.mesh);
+  EXPECT_TRUE(cycles_close(r.layout));
+  const double h = scoring::mean_edge_length(p.mesh);
+  auto seam_distance = [&](const K::Point_3& q) {
+    double d = std::numeric_limits<double>::infinity();
+    for(double x : {0., 2.})
+      for(double y : {-0.8, 0.8})
+        d = std::min(d, std::sqrt(CGAL::squared_distance(q, K::Segment_3(K::Point_3(x, y, 0), K::Point_3(x, y, 0.35)))));
+    return d;
+  };
+  // the seams: crease edges of the graph on those four lines from the bottom up to the
+  // fillet, where they may go on between the regions of the side and the end (the
+  // growing splits the fillet's lower half between them) but not beyond the fillet
+  std::size_t seams = 0;
+  for(std::size_t e = 0; e < r.graph.edges.size(); ++e)
+  {
+    if(!r.graph.edges[e].crease) continue;
+    bool on_seam = true;
+    double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
+    for(auto v : r.graph.edge_vertices(e, p.mesh))
+    {
+      const K::Point_3 q = p.mesh.point(v);
+      if(q.z() > 0.35 - 1.5 * h) { z_max = std::max(z_max, q.z()); continue; }
+      on_seam = on_seam && seam_distance(q) < 1.5 * h;
+      z_min = std::min(z_min, q.z());
+    }
+    seams += on_seam && z_min < 1.5 * h && z_max > 0.35 - 1.5 * h && z_max < 0.5;
+  }
+  EXPECT_EQ(seams, 4u);
+  EXPECT_EQ(r.graph.curved_walls, 2u);
+  // every face of the part (the planes, the two ends, the two holes) matched one to one,
+  // labelled and cut along the layout
+  for(const scoring::Partition_score& s : {labelled_score(p, r), cut_score(p, r)})
+  {
+    EXPECT_EQ(s.planes, 8u);
+    EXPECT_EQ(s.matched_planes, s.planes);
+  }
+}
+
 TEST(CreasesInLayout, NoisyPartWithoutFilletsKeepsItsPlanes)
 {
   // a plate with a chamfered top outline and no fillet, vertex noise of 5 % of an edge:

@@ -75,7 +75,9 @@ public:
     std::size_t source_node = none;     ///< node at the source of the first halfedge, `none` if closed
     std::size_t target_node = none;     ///< node at the target of the last halfedge, `none` if closed
     /// The two regions meet at a crease (a C0 edge of the part: every mesh edge of the
-    /// chain is a crease) rather than at a blend between them.
+    /// chain is a crease) rather than at a blend between them, or along a tangent seam (a
+    /// curved face running on into the other with no blend between them, see
+    /// `compute_feature_graph()`), a crease of angle zero.
     bool crease = false;
 
     bool is_closed() const { return source_node == none; } ///< a loop without nodes

@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/build_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/crease_cut.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/tangent_seams.h>
 #include <CGAL/Surface_mesh_patch_layout/region_growing.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -141,6 +142,13 @@ parts lie on one plane (normals within 2 degrees, each centroid within a mean ed
 of the other's plane) are one region: on a part with few fillets or none, noise is most
 of the curvature there is, and the flatness threshold can split a plane.
 
+Where a curved wall (see `detect_initial_regions()`) runs on tangentially into another face
+with no blend between them (a plate's half-round end into its flat sides), the two regions'
+boundary is a crease edge of the graph too, of angle zero: a tangent seam, where no face
+beside the boundary is more than sqrt(2.5) times as curved as the wall (beside a blend
+they are at least 2.5 times as curved), along runs of at least three mesh edges that make
+at least a third of the edge. Its mesh edges are in `Feature_graph::creases`.
+
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`
 
@@ -178,7 +186,8 @@ of the curvature there is, and the flatness threshold can split a plane.
     \cgalParamDefault{25 h^2 (about 60 triangles)}
   \cgalParamNEnd
   \cgalParamNBegin{detect_curved_walls}
-    \cgalParamDescription{whether cylinders that turn all the way round are initial regions (see `detect_initial_regions()`)}
+    \cgalParamDescription{whether cylinders that turn at least 150 degrees, much less curved than the blends, are
+      initial regions (see `detect_initial_regions()`), and the tangent seams beside them creases}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
@@ -212,6 +221,7 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   for(std::size_t i = 0; i < initial.size(); ++i) initial[i] = flat.label[i] != no_region;
   std::vector<std::size_t> label = std::move(flat.label);
   const std::size_t n_initial = flat.count;
+  std::vector<float> area = flat.wall_face.empty() ? std::vector<float>() : flat.area; // for the tangent seams
   const internal::Grown_regions grown = internal::grow_from_initial_regions(
     tm, vpm, fim, flat.adjacency, flat.curvature, std::move(flat.area), n_initial, np, label);
   // a part with creases may have few fillets or none: see merge_coplanar_regions()
@@ -219,14 +229,27 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
                                           : grown.count;
   internal::Face_adjacency().swap(flat.adjacency);
 
-  Feature_graph<TriangleMesh> graph = internal::build_feature_graph(
-    tm, fim, std::move(label), regions,
-    [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) { return crease[get(eim, edge(h, tm))] != 0; });
+  auto is_crease = [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) { return crease[get(eim, edge(h, tm))] != 0; };
+  // the tangent seams beside curved walls (see tangent_seams.h) are creases of the graph too
+  std::vector<char> seam;
+  if(!flat.wall_face.empty())
+  {
+    const std::vector<double> region_k = internal::wall_region_curvatures(label, initial, flat.wall_face, flat.curvature, area, regions);
+    seam = internal::tangent_seam_edges(tm, fim, eim, flat.curvature, region_k,
+                                        internal::build_feature_graph(tm, fim, label, regions, is_crease));
+  }
+  const bool has_seams = std::find(seam.begin(), seam.end(), char(1)) != seam.end();
+  Feature_graph<TriangleMesh> graph =
+    has_seams ? internal::build_feature_graph(tm, fim, std::move(label), regions,
+                                              [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
+                                                return is_crease(h) || seam[get(eim, edge(h, tm))] != 0;
+                                              })
+              : internal::build_feature_graph(tm, fim, std::move(label), regions, is_crease);
   graph.flatness_threshold = tau;
   graph.stability_threshold = grown.stability_threshold;
   graph.curved_walls = flat.curved_walls;
   for(auto e : edges(tm))
-    if(crease[get(eim, e)]) graph.creases.push_back(halfedge(e, tm));
+    if(crease[get(eim, e)] || (has_seams && seam[get(eim, e)])) graph.creases.push_back(halfedge(e, tm));
   for(auto f : faces(tm))
   {
     const std::size_t i = get(fim, f), r = graph.face_regions[i];

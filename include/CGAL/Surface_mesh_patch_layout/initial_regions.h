@@ -191,6 +191,7 @@ struct Flat_parts
   std::vector<std::size_t> label;
   std::size_t count = 0;
   std::size_t curved_walls = 0; // initial regions that are curved walls (see curved_walls.h)
+  std::vector<char> wall_face;   // by face index: on a curved wall (empty if there is none)
   Face_adjacency adjacency; // the face neighbours the growing walks next
 };
 
@@ -232,6 +233,7 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   }
   fp.curved_walls = walls.count;
   fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label, exact, walls.face);
+  fp.wall_face.swap(walls.face);
   return fp;
 }
 
@@ -299,16 +301,23 @@ plane, where such faces of a narrow strip touch) that touch no face below `tau` 
 initial regions too, if not smaller than `minimum_region_area`. On a noisy mesh no face is
 flat in that sense, and only `tau` decides.
 
-A curved wall (the cylinder of a round hole or of a boss, the side of a disc) is a face of
-the part too, though its curvature `1/R` is far above `tau`: each is an initial region of
-its own. A wall is a connected set of faces at or above `tau` that are cylindrical
-(`|k_min| < 0.35 |k_max|`, which rules out the spheres and saddles of node blends), of
-nearly equal curvature (within a factor 1.3 of the least curved one, 2 on a noisy mesh,
-whose planes and blends are less than 50 times as curved as each other), that turn all
-the way round (the area-weighted mean of their normals is at most 0.35 long; that of a
-fillet between perpendicular faces, a quarter turn, is 0.9 long) and are at least four
-edge lengths high, on a part whose blends are at least 2.5 times as curved (comparing
-medians). A partial cylinder (the half-round end of a slot) is a blend as before.
+A curved wall (the cylinder of a round hole or of a boss, the side of a disc, the
+half-round end of a plate or a slot) is a face of the part too, though its curvature
+`1/R` is far above `tau`: each is an initial region of its own. A wall is a connected set
+of faces at or above `tau` that are cylindrical (`|k_min| < 0.35 |k_max|`, which rules out
+the spheres and saddles of node blends), of nearly equal curvature (within a factor 1.3
+of the least curved one, 2 on a noisy mesh, whose planes and blends are less than 50
+times as curved as each other), that turn at least 150 degrees about their axis (read
+off the length `m` of the area-weighted mean of their unit normals: `sin(a/2) / (a/2) = m`
+for an arc of angle `a`) and are at least four edge lengths high (their area over their
+arc length), and that the blends are at least 2.5 times as curved as (comparing the
+wall's median with the blends'). A fillet turns less: a quarter turn between
+perpendicular faces, 150 degrees only between faces at 30 degrees. What the geometry
+alone leaves open, and what this decides: a plate's rounded end as thick as twice its
+radius is also a fillet between the plate's top and bottom faces, a half turn; it is a
+wall here, as CAD systems model it, a face of the outline, when the blends are 2.5 times
+more curved; otherwise it is a blend. A partial cylinder turning less than 150 degrees (an
+arc of an outline) is a blend.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`

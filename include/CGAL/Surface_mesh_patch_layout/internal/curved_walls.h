@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Curved walls: cylinders of a part that are faces of their own rather than blends (the
-// wall of a round hole or of a boss, the side of a disc). Their curvature lies between
+// wall of a round hole or of a boss, the side of a disc, a plate's rounded end). Their curvature lies between
 // the planes' and the blends', above any flatness threshold that keeps the blends'
 // blurred edges out of the planes; step 2 makes each an initial region of its own.
 
@@ -34,16 +34,33 @@ constexpr double wall_cylinder_ratio = 0.35;
 // the 10th and the 90th percentile of a wall's faces (noise of 7 % of an edge).
 constexpr double wall_curvature_band = 1.3;
 constexpr double noisy_wall_curvature_band = 2;
-// A wall turns all the way round: the area-weighted mean of its normals is at most this
-// long (0 for a whole cylinder, 0.64 for a half, 0.9 for the quarter turn of a fillet
-// between perpendicular faces).
-constexpr double wall_mean_normal = 0.35;
-// A wall is at least this many mean edge lengths high (its area times its curvature over
-// 2 pi): the blurred rings where a wall's curvature rises into a blend are a few edges high.
+// A wall turns at least this far about its axis (radians): a whole cylinder, a half one
+// (a plate's rounded end, tangent to the plate's sides), but not the quarter turn of a
+// fillet between perpendicular faces, nor a fillet between faces at 30 degrees or more.
+constexpr double wall_min_turn = 5 * M_PI / 6;
+// A wall is at least this many mean edge lengths high (its area over its arc length):
+// the blurred rings where a wall's curvature rises into a blend are a few edges high.
 constexpr double wall_height_edges = 4;
-// The blends must be this many times more curved than the walls (comparing the medians)
-// for a wall to be told from a blend of a large radius.
+// The blends must be this many times more curved than a wall (comparing the median of
+// the wall's faces with that of the blends) for the wall to be told from a blend of a
+// large radius.
 constexpr double wall_blend_separation = 2.5;
+
+// The angle a cylindrical strip turns about its axis, from the length m of the
+// area-weighted mean of its unit normals (as a share of its area): sin(t/2)/(t/2) = m for
+// an arc of angle t, decreasing from 1 at t = 0 to 0 at t = 2 pi (solved by bisection).
+inline double cylinder_turn_angle(double m)
+{
+  if(!(m < 1)) return 0;
+  if(!(m > 0)) return 2 * M_PI;
+  double lo = 0, hi = 2 * M_PI;
+  for(int it = 0; it < 40; ++it)
+  {
+    const double t = 0.5 * (lo + hi), x = 0.5 * t;
+    (std::sin(x) / x > m ? lo : hi) = t;
+  }
+  return 0.5 * (lo + hi);
+}
 
 struct Curved_walls
 {
@@ -66,9 +83,9 @@ inline double wall_curvature_cap(const std::vector<Face_k>& curv, const std::vec
 // The curved walls among the faces at or above the flatness threshold `tau`: connected
 // sets of cylindrical faces of nearly equal curvature (flooded from the least curved face
 // not yet reached, across edges, within `band` of it: wall_curvature_band, or
-// noisy_wall_curvature_band on a noisy mesh) that turn all the way
-// round and are high enough, when the other curved faces (the blends) are clearly more
-// curved. `cap` is wall_curvature_cap(); `normal` holds the unit normal of every face
+// noisy_wall_curvature_band on a noisy mesh) that turn at least wall_min_turn about
+// their axis and are high enough, each one clearly less curved than the other curved
+// faces (the blends). `cap` is wall_curvature_cap(); `normal` holds the unit normal of every face
 // with |k_max| in [tau, cap), by face index.
 inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std::vector<float>& area,
                                       const std::vector<Vec3f>& normal, const Face_adjacency& adjacency, double tau,
@@ -84,14 +101,15 @@ inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std
   std::vector<std::size_t> seeds;
   for(std::size_t i = 0; i < n; ++i) if(cylindrical(i)) seeds.push_back(i);
   std::sort(seeds.begin(), seeds.end(), [&](std::size_t a, std::size_t b) { return abs_k(a) < abs_k(b); });
-  std::vector<char> reached(n, 0), in_wall(n, 0);
-  double wall_k = 0; // |k_max| below which the faces of every wall lie
-  std::vector<std::size_t> component, stack;
+  std::vector<char> reached(n, 0), in_candidate(n, 0);
+  double wall_k = 0; // |k_max| below which the faces of every candidate lie
+  // the candidates' faces, one candidate after the other, and where each one ends
+  std::vector<std::size_t> members, candidate_end, stack;
   for(const std::size_t seed : seeds)
   {
     if(reached[seed]) continue;
     const double k0 = abs_k(seed), k1 = k0 * band;
-    component.clear();
+    const std::size_t begin = members.size();
     stack.assign(1, seed);
     reached[seed] = 1;
     double a = 0;
@@ -100,29 +118,39 @@ inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std
     {
       const std::size_t i = stack.back();
       stack.pop_back();
-      component.push_back(i);
+      members.push_back(i);
       a += area[i];
       normal_sum += Vec3(normal[i]) * double(area[i]);
       for(const Face_adjacency::Index j : adjacency[i])
         if(j != Face_adjacency::none && !reached[j] && cylindrical(j) && abs_k(j) < k1) { reached[j] = 1; stack.push_back(j); }
     }
-    const double height = a * k0 / (2 * M_PI);
-    if(!(a > 0) || height < wall_height_edges * mean_edge || norm(normal_sum) > wall_mean_normal * a) continue;
-    ++out.count;
+    const double turn = a > 0 ? cylinder_turn_angle(norm(normal_sum) / a) : 0.;
+    if(turn < wall_min_turn || a * k0 / turn < wall_height_edges * mean_edge)
+    {
+      members.resize(begin);
+      continue;
+    }
+    candidate_end.push_back(members.size());
     wall_k = std::max(wall_k, k1);
-    for(std::size_t i : component) in_wall[i] = 1;
+    for(std::size_t m = begin; m < members.size(); ++m) in_candidate[members[m]] = 1;
   }
-  if(out.count == 0) return Curved_walls();
-  // the blends: the curved faces above the walls' curvature, outside the walls
-  std::vector<std::pair<double, double>> walls, blends; // (|k_max|, area)
+  if(candidate_end.empty()) return out;
+  // the blends: the curved faces above the candidates' curvature, outside them
+  std::vector<std::pair<double, double>> blends, wall; // (|k_max|, area)
   for(std::size_t i = 0; i < n; ++i)
+    if(!in_candidate[i] && abs_k(i) >= wall_k) blends.emplace_back(abs_k(i), area[i]);
+  if(blends.empty()) return out;
+  const double blend_k = weighted_quantile(blends, 0.5);
+  std::vector<char> in_wall(n, 0);
+  for(std::size_t c = 0, begin = 0; c < candidate_end.size(); begin = candidate_end[c++])
   {
-    if(in_wall[i]) walls.emplace_back(abs_k(i), area[i]);
-    else if(abs_k(i) >= wall_k) blends.emplace_back(abs_k(i), area[i]);
+    wall.clear();
+    for(std::size_t m = begin; m < candidate_end[c]; ++m) wall.emplace_back(abs_k(members[m]), area[members[m]]);
+    if(!(blend_k >= wall_blend_separation * weighted_quantile(wall, 0.5))) continue;
+    ++out.count;
+    for(std::size_t m = begin; m < candidate_end[c]; ++m) in_wall[members[m]] = 1;
   }
-  if(blends.empty() || !(weighted_quantile(blends, 0.5) >= wall_blend_separation * weighted_quantile(walls, 0.5)))
-    return Curved_walls();
-  out.face.swap(in_wall);
+  if(out.count > 0) out.face.swap(in_wall);
   return out;
 }
 
