@@ -252,8 +252,9 @@ TEST(CreasesInLayout, RoundedEndsAreFacesThatMeetTheSidesAtTangentSeams)
     return d;
   };
   // the seams: crease edges of the graph on those four lines from the bottom up to the
-  // fillet, where they may go on between the regions of the side and the end (the
-  // growing splits the fillet's lower half between them) but not beyond the fillet
+  // fillet, where they may go on between the regions of the side and the end (the fillet's
+  // lower half is split between them) in the plane where the B-rep splits the fillet
+  // (x = 0 or x = 2), but not beyond the fillet's middle
   std::size_t seams = 0;
   for(std::size_t e = 0; e < r.graph.edges.size(); ++e)
   {
@@ -263,21 +264,20 @@ TEST(CreasesInLayout, RoundedEndsAreFacesThatMeetTheSidesAtTangentSeams)
     for(auto v : r.graph.edge_vertices(e, p.mesh))
     {
       const K::Point_3 q = p.mesh.point(v);
-      if(q.z() > 0.35 - 1.5 * h) { z_max = std::max(z_max, q.z()); continue; }
-      on_seam = on_seam && seam_distance(q) < 1.5 * h;
       z_min = std::min(z_min, q.z());
+      z_max = std::max(z_max, q.z());
+      if(q.z() < 0.35) on_seam = on_seam && seam_distance(q) < 1.5 * h;
+      else on_seam = on_seam && std::min(std::abs(q.x()), std::abs(q.x() - 2)) < 1.5 * h && std::abs(q.y()) < 0.8 + h;
     }
-    seams += on_seam && z_min < 1.5 * h && z_max > 0.35 - 1.5 * h && z_max < 0.5;
+    seams += on_seam && z_min < 1.5 * h && z_max > 0.35 - 1.5 * h && z_max < 0.5 - 0.15 * (1 - std::sqrt(0.5)) + h;
   }
   EXPECT_EQ(seams, 4u);
   EXPECT_EQ(r.graph.curved_walls, 2u);
-  // every face of the part (the planes, the two ends, the two holes) matched one to one,
-  // labelled and cut along the layout
-  for(const scoring::Partition_score& s : {labelled_score(p, r), cut_score(p, r)})
-  {
-    EXPECT_EQ(s.planes, 8u);
-    EXPECT_EQ(s.matched_planes, s.planes);
-  }
+  // every surface matched one to one, labelled and cut along the layout: the faces (the
+  // planes, the two ends, the two holes) and the fillets, which meet along the seams'
+  // continuation with no node patch between them
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
+  expect_every_surface_matched(p, r, 0.97);
 }
 
 TEST(CreasesInLayout, NoisyPartWithoutFilletsKeepsItsPlanes)

@@ -147,7 +147,11 @@ with no blend between them (a plate's half-round end into its flat sides), the t
 boundary is a crease edge of the graph too, of angle zero: a tangent seam, where no face
 beside the boundary is more than sqrt(2.5) times as curved as the wall (beside a blend
 they are at least 2.5 times as curved), along runs of at least three mesh edges that make
-at least a third of the edge. Its mesh edges are in `Feature_graph::creases`.
+at least a third of the edge. Its mesh edges are in `Feature_graph::creases`. Where a
+seam runs into a blend that both faces share (a fillet along a plate's outline), the
+regions' boundary goes on across the blend's lower half in the plane through the seam and
+the normal of the face beside it, where B-rep kernels split such a blend; the layout's
+fillets on either side then meet along a seam with no node patch between them.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`
@@ -235,8 +239,14 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   if(!flat.wall_face.empty())
   {
     const std::vector<double> region_k = internal::wall_region_curvatures(label, initial, flat.wall_face, flat.curvature, area, regions);
-    seam = internal::tangent_seam_edges(tm, fim, eim, flat.curvature, region_k,
-                                        internal::build_feature_graph(tm, fim, label, regions, is_crease));
+    Feature_graph<TriangleMesh> grown_graph = internal::build_feature_graph(tm, fim, label, regions, is_crease);
+    std::vector<internal::Tangent_seam> seams = internal::find_tangent_seams(tm, fim, flat.curvature, region_k, grown_graph);
+    if(internal::continue_seams_into_blends(tm, vpm, fim, seams, region_k, grown_graph, initial, is_crease, label))
+    {
+      grown_graph = internal::build_feature_graph(tm, fim, label, regions, is_crease);
+      seams = internal::find_tangent_seams(tm, fim, flat.curvature, region_k, grown_graph);
+    }
+    seam = internal::tangent_seam_edges(tm, eim, seams, grown_graph);
   }
   const bool has_seams = std::find(seam.begin(), seam.end(), char(1)) != seam.end();
   Feature_graph<TriangleMesh> graph =

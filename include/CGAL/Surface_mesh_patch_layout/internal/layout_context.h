@@ -257,6 +257,13 @@ public:
       }
     return found;
   }
+  // Whether region r lies between two fillets that end side by side on the border at node
+  // n (no border edge of r there): they meet along a seam from the border to r's corner,
+  // which is one point, neither split nor rounded (see node_curves.h).
+  bool between_fillets_ending_on_border(std::size_t n, std::size_t r) const
+  {
+    return border_edge_at(n, r) == none && !fillets_ending_on_border(n).empty();
+  }
   // the border edge of region r that ends at node n (none if there is none)
   std::size_t border_edge_at(std::size_t n, std::size_t r) const
   {

@@ -23,8 +23,11 @@ namespace Surface_mesh_patch_layout {
 namespace internal {
 
 // The (node, region) pairs whose two bounding edges leave the node at an angle above
-// `split_angle` (radians), but for rounded corners and tiny edges (whose direction is
-// noise).
+// `split_angle` (radians), but for rounded corners, tiny edges (whose direction is
+// noise) and the region between two fillets that end side by side on the border (on a
+// mesh cut along its creases: on a crease, as where a tangent seam runs into a filleted
+// outline that goes on straight): there is no node blend there, the fillets meet along a
+// seam from the border to the region's one corner (see node_curves.h).
 template <class Context>
 std::set<Node_region> find_splits(const Context& ctx, const Offset_nodes<typename Context::Layout>& nodes, double split_angle)
 {
@@ -41,6 +44,7 @@ std::set<Node_region> find_splits(const Context& ctx, const Offset_nodes<typenam
       }
       if(bounding.size() != 2 || bounding[0] == bounding[1] || nodes.rounded.count(Node_region(n, r))) continue;
       if(ctx.is_tiny(bounding[0]) || ctx.is_tiny(bounding[1])) continue;
+      if(ctx.between_fillets_ending_on_border(n, r)) continue;
       const double c = dot(ctx.tangent_at_node(bounding[0], n), ctx.tangent_at_node(bounding[1], n));
       if(std::acos((std::max)(-1., (std::min)(1., c))) > split_angle) split.insert(Node_region(n, r));
     }

@@ -113,7 +113,8 @@ bool fit_rounded_corner(const Context& ctx, const Offset_nodes<typename Context:
 
 // The offset nodes with every rounded corner replaced by the two ends of its arc (see
 // above). At a convex corner only a large arc counts: a small one is the blur of a sharp
-// corner (a sphere blend touches the face in one point).
+// corner (a sphere blend touches the face in one point). Between two fillets that end
+// side by side on the border there is no node blend to round.
 template <class Context>
 Offset_nodes<typename Context::Layout> round_corners(const Context& ctx, Offset_nodes<typename Context::Layout> in)
 {
@@ -124,7 +125,7 @@ Offset_nodes<typename Context::Layout> round_corners(const Context& ctx, Offset_
   {
     const std::size_t n = key.first, r = key.second;
     const auto bounding = ctx.bounding_edges(n, r);
-    if(bounding.size() != 2 || bounding[0].first == bounding[1].first) continue;
+    if(bounding.size() != 2 || bounding[0].first == bounding[1].first || ctx.between_fillets_ending_on_border(n, r)) continue;
     const std::size_t e1 = bounding[0].first, s1 = bounding[0].second, e2 = bounding[1].first, s2 = bounding[1].second;
     const double angle = interior_angle(ctx, in, n, r, e1, e2);
     const bool reflex = angle > reflex_angle;

@@ -8,7 +8,9 @@
 // face's to the other's; nothing there is more curved than the curved face itself, while
 // along a blend the faces are at least wall_blend_separation times more curved than
 // any curved wall beside it. A seam gets no fillet: the regions' boundary there is a
-// crease of the graph, of angle zero.
+// crease of the graph, of angle zero. Where a seam runs into a blend, the regions'
+// boundary goes on across the blend in the plane of the seam (see
+// continue_seams_into_blends()).
 
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_TANGENT_SEAMS_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_TANGENT_SEAMS_H
@@ -17,8 +19,10 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curved_walls.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <cmath>
@@ -71,18 +75,25 @@ inline std::vector<double> wall_region_curvatures(const std::vector<std::size_t>
   return k;
 }
 
-// The mesh edges (flags by edge index, from `eim`) of the tangent seams along the blend
-// edges of `graph` between two regions of which one is a curved wall (`region_k`, from
-// wall_region_curvatures()); `curv` holds the faces' curvatures by face index.
-template <class TriangleMesh, class FaceIndexMap, class EdgeIndexMap>
-std::vector<char> tangent_seam_edges(const TriangleMesh& tm, FaceIndexMap fim, EdgeIndexMap eim,
-                                     const std::vector<Face_k>& curv, const std::vector<double>& region_k,
-                                     const Feature_graph<TriangleMesh>& graph)
+// A tangent seam found along an edge of the graph: the edge, and its longest run of mesh
+// edges beside faces no more curved than the seam allows, [begin, end) in its halfedges.
+struct Tangent_seam
 {
-  std::vector<char> seam(num_edges(tm), 0);
+  std::size_t edge = 0, begin = 0, end = 0;
+};
+
+// The tangent seams along the blend edges of `graph` between two regions of which one is
+// a curved wall (`region_k`, from wall_region_curvatures()); `curv` holds the faces'
+// curvatures by face index.
+template <class TriangleMesh, class FaceIndexMap>
+std::vector<Tangent_seam> find_tangent_seams(const TriangleMesh& tm, FaceIndexMap fim, const std::vector<Face_k>& curv,
+                                             const std::vector<double>& region_k, const Feature_graph<TriangleMesh>& graph)
+{
+  std::vector<Tangent_seam> seams;
   std::vector<char> flat_enough, majority;
-  for(const auto& e : graph.edges)
+  for(std::size_t ei = 0; ei < graph.edges.size(); ++ei)
   {
+    const auto& e = graph.edges[ei];
     if(e.crease || e.is_border()) continue;
     const double k = std::max(region_k[e.left_region], region_k[e.right_region]);
     if(!(k > 0)) continue;
@@ -110,19 +121,111 @@ std::vector<char> tangent_seam_edges(const TriangleMesh& tm, FaceIndexMap fim, E
       majority[j] = 2 * votes > count;
     }
     // the edge is a seam if its longest run is (see tangent_seam_min_share)
-    std::size_t longest = 0;
+    Tangent_seam longest{ei, 0, 0};
     for(std::size_t j = 0; j < n;)
     {
       if(!majority[j]) { ++j; continue; }
       std::size_t end = j;
       while(end < n && majority[end]) ++end;
-      longest = std::max(longest, end - j);
+      if(end - j > longest.end - longest.begin) { longest.begin = j; longest.end = end; }
       j = end;
     }
-    if(longest >= tangent_seam_min_run && double(longest) >= tangent_seam_min_share * double(n))
-      for(auto h : e.halfedges) seam[get(eim, edge(h, tm))] = 1;
+    const std::size_t run = longest.end - longest.begin;
+    if(run >= tangent_seam_min_run && double(run) >= tangent_seam_min_share * double(n)) seams.push_back(longest);
   }
-  return seam;
+  return seams;
+}
+
+// The mesh edges of the seams' graph edges, all of them (flags by edge index, from `eim`).
+template <class TriangleMesh, class EdgeIndexMap>
+std::vector<char> tangent_seam_edges(const TriangleMesh& tm, EdgeIndexMap eim, const std::vector<Tangent_seam>& seams,
+                                     const Feature_graph<TriangleMesh>& graph)
+{
+  std::vector<char> flags(num_edges(tm), 0);
+  for(const Tangent_seam& s : seams)
+    for(auto h : graph.edges[s.edge].halfedges) flags[get(eim, edge(h, tm))] = 1;
+  return flags;
+}
+
+// Where a seam runs into a blend (a fillet along the outline that the wall and the face
+// beside it share), the blend's boundary beyond the seam lies where B-rep kernels split
+// the blend: in the plane through the seam spanned by its direction and the normal of
+// the face beside it (the plane of the seam's flat face's normal: for a plane tangent to a
+// cylinder, the plane through the tangency line and the axis). The growing splits the
+// blend's lower half between the two regions and, racing along it, puts their boundary
+// beyond that plane for a while. Here the faces of the region that is no wall, not
+// initial, on the wall's side of that plane and reached from the rest of the seam's edge
+// (beyond the run) go to the wall's region. Returns whether any face changed region;
+// `label` and `initial` by face index, `is_crease(h)` tells the creases, not crossed.
+template <class TriangleMesh, class VertexPointMap, class FaceIndexMap, class IsCrease>
+bool continue_seams_into_blends(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim,
+                                const std::vector<Tangent_seam>& seams, const std::vector<double>& region_k,
+                                const Feature_graph<TriangleMesh>& graph, const std::vector<bool>& initial,
+                                const IsCrease& is_crease, std::vector<std::size_t>& label)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  auto point = [&](typename GT::vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
+  auto centroid = [&](typename GT::face_descriptor f) {
+    const auto h = halfedge(f, tm);
+    return (point(source(h, tm)) + point(target(h, tm)) + point(target(next(h, tm), tm))) * (1. / 3);
+  };
+  bool changed = false;
+  std::vector<typename GT::face_descriptor> stack;
+  for(const Tangent_seam& s : seams)
+  {
+    const auto& e = graph.edges[s.edge];
+    const bool left_is_wall = region_k[e.left_region] > 0, right_is_wall = region_k[e.right_region] > 0;
+    if(left_is_wall == right_is_wall || e.is_closed()) continue;
+    const std::size_t face_region = left_is_wall ? e.right_region : e.left_region;
+    const std::size_t wall_region = left_is_wall ? e.left_region : e.right_region;
+    const Vec3 a = point(source(e.halfedges[s.begin], tm)), b = point(target(e.halfedges[s.end - 1], tm));
+    const Vec3 along = normalized(b - a);
+    Vec3 face_normal; // of the faces of the face's region beside the run
+    for(std::size_t j = s.begin; j < s.end; ++j)
+    {
+      const auto h = e.halfedges[j];
+      const auto f = left_is_wall ? face(opposite(h, tm), tm) : face(h, tm);
+      const auto g = halfedge(f, tm);
+      face_normal += cross(point(target(g, tm)) - point(source(g, tm)), point(target(next(g, tm), tm)) - point(source(g, tm)));
+    }
+    const Vec3 across = normalized(cross(along, face_normal));
+    if(!(squared_norm(across) > 0)) continue;
+    // the rest of the edge before the run and after it, each beyond its own end of the run
+    const std::pair<std::size_t, std::size_t> rests[2] = {{0, s.begin}, {s.end, e.halfedges.size()}};
+    const Vec3 ends[2] = {a, b};
+    for(int k = 0; k < 2; ++k)
+    {
+      if(rests[k].first >= rests[k].second) continue;
+      Vec3 rest_centre;
+      for(std::size_t j = rests[k].first; j < rests[k].second; ++j) rest_centre += point(target(e.halfedges[j], tm));
+      rest_centre = rest_centre * (1. / double(rests[k].second - rests[k].first));
+      const Vec3 side = dot(rest_centre - ends[k], across) >= 0 ? across : -across; // towards the rest
+      auto beyond = [&](typename GT::face_descriptor f) {
+        const std::size_t i = get(fim, f);
+        return label[i] == face_region && !initial[i] && dot(centroid(f) - ends[k], side) > 0;
+      };
+      stack.clear();
+      for(std::size_t j = rests[k].first; j < rests[k].second; ++j)
+      {
+        const auto h = e.halfedges[j];
+        const auto f = left_is_wall ? face(opposite(h, tm), tm) : face(h, tm);
+        if(beyond(f)) { label[get(fim, f)] = wall_region; stack.push_back(f); changed = true; }
+      }
+      while(!stack.empty())
+      {
+        const auto f = stack.back();
+        stack.pop_back();
+        for(auto h : halfedges_around_face(halfedge(f, tm), tm))
+        {
+          const auto g = face(opposite(h, tm), tm);
+          if(g == GT::null_face() || is_crease(h) || !beyond(g)) continue;
+          label[get(fim, g)] = wall_region;
+          stack.push_back(g);
+        }
+      }
+    }
+  }
+  return changed;
 }
 
 } // namespace internal
