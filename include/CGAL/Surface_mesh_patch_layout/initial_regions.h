@@ -309,7 +309,7 @@ the spheres and saddles of node blends), of nearly equal curvature (within a fac
 of the least curved one, 2 on a noisy mesh, whose planes and blends are less than 50
 times as curved as each other), that turn at least 150 degrees about their axis (read
 off the length `m` of the area-weighted mean of their unit normals: `sin(a/2) / (a/2) = m`
-for an arc of angle `a`) and are at least four edge lengths high (their area over their
+for an arc of angle `a`) and are at least two edge lengths high, four on a noisy mesh (their area over their
 arc length), and that the blends are at least 2.5 times as curved as (comparing the
 wall's median with the blends'). A fillet turns less: a quarter turn between
 perpendicular faces, 150 degrees only between faces at 30 degrees. What the geometry

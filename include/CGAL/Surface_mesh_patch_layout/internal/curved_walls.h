@@ -38,9 +38,12 @@ constexpr double noisy_wall_curvature_band = 2;
 // (a plate's rounded end, tangent to the plate's sides), but not the quarter turn of a
 // fillet between perpendicular faces, nor a fillet between faces at 30 degrees or more.
 constexpr double wall_min_turn = 5 * M_PI / 6;
-// A wall is at least this many mean edge lengths high (its area over its arc length):
-// the blurred rings where a wall's curvature rises into a blend are a few edges high.
-constexpr double wall_height_edges = 4;
+// A wall is at least this many mean edge lengths high (its area over its arc length), the
+// second on a noisy mesh: where a wall's curvature rises into a blend's (by a factor 2.5
+// or more, see wall_blend_separation) over the blur of a couple of edges, a ring of
+// curvatures within wall_curvature_band of each other is less than an edge high, within
+// noisy_wall_curvature_band less than two.
+constexpr double wall_height_edges = 2, noisy_wall_height_edges = 4;
 // The blends must be this many times more curved than a wall (comparing the median of
 // the wall's faces with that of the blends) for the wall to be told from a blend of a
 // large radius.
@@ -101,6 +104,7 @@ inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std
   std::vector<std::size_t> seeds;
   for(std::size_t i = 0; i < n; ++i) if(cylindrical(i)) seeds.push_back(i);
   std::sort(seeds.begin(), seeds.end(), [&](std::size_t a, std::size_t b) { return abs_k(a) < abs_k(b); });
+  const double min_height = (band > wall_curvature_band ? noisy_wall_height_edges : wall_height_edges) * mean_edge;
   std::vector<char> reached(n, 0), in_candidate(n, 0);
   double wall_k = 0; // |k_max| below which the faces of every candidate lie
   // the candidates' faces, one candidate after the other, and where each one ends
@@ -125,7 +129,7 @@ inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std
         if(j != Face_adjacency::none && !reached[j] && cylindrical(j) && abs_k(j) < k1) { reached[j] = 1; stack.push_back(j); }
     }
     const double turn = a > 0 ? cylinder_turn_angle(norm(normal_sum) / a) : 0.;
-    if(turn < wall_min_turn || a * k0 / turn < wall_height_edges * mean_edge)
+    if(turn < wall_min_turn || a * k0 / turn < min_height)
     {
       members.resize(begin);
       continue;
