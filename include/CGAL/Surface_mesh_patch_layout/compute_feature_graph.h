@@ -236,25 +236,27 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
   auto is_crease = [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) { return crease[get(eim, edge(h, tm))] != 0; };
   // the tangent seams beside curved walls (see tangent_seams.h) are creases of the graph too
   std::vector<char> seam;
+  Feature_graph<TriangleMesh> graph; // with the seams, or the graph of the creases alone
   if(!flat.wall_face.empty())
   {
     const std::vector<double> region_k = internal::wall_region_curvatures(label, initial, flat.wall_face, flat.curvature, area, regions);
-    Feature_graph<TriangleMesh> grown_graph = internal::build_feature_graph(tm, fim, label, regions, is_crease);
-    std::vector<internal::Tangent_seam> seams = internal::find_tangent_seams(tm, fim, flat.curvature, region_k, grown_graph);
-    if(internal::continue_seams_into_blends(tm, vpm, fim, seams, region_k, grown_graph, initial, is_crease, label))
+    graph = internal::build_feature_graph(tm, fim, label, regions, is_crease);
+    std::vector<internal::Tangent_seam> seams = internal::find_tangent_seams(tm, fim, flat.curvature, region_k, graph);
+    if(internal::continue_seams_into_blends(tm, vpm, fim, seams, region_k, graph, initial, is_crease, label))
     {
-      grown_graph = internal::build_feature_graph(tm, fim, label, regions, is_crease);
-      seams = internal::find_tangent_seams(tm, fim, flat.curvature, region_k, grown_graph);
+      graph = internal::build_feature_graph(tm, fim, label, regions, is_crease);
+      seams = internal::find_tangent_seams(tm, fim, flat.curvature, region_k, graph);
     }
-    seam = internal::tangent_seam_edges(tm, eim, seams, grown_graph);
+    if(!seams.empty()) seam = internal::tangent_seam_edges(tm, eim, seams, graph);
   }
-  const bool has_seams = std::find(seam.begin(), seam.end(), char(1)) != seam.end();
-  Feature_graph<TriangleMesh> graph =
-    has_seams ? internal::build_feature_graph(tm, fim, std::move(label), regions,
-                                              [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
-                                                return is_crease(h) || seam[get(eim, edge(h, tm))] != 0;
-                                              })
-              : internal::build_feature_graph(tm, fim, std::move(label), regions, is_crease);
+  const bool has_seams = !seam.empty();
+  if(has_seams)
+    graph = internal::build_feature_graph(tm, fim, std::move(label), regions,
+                                          [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
+                                            return is_crease(h) || seam[get(eim, edge(h, tm))] != 0;
+                                          });
+  else if(flat.wall_face.empty())
+    graph = internal::build_feature_graph(tm, fim, std::move(label), regions, is_crease);
   graph.flatness_threshold = tau;
   graph.stability_threshold = grown.stability_threshold;
   graph.curved_walls = flat.curved_walls;

@@ -46,6 +46,12 @@ public:
            point(c[2]) * CGAL::to_double(l.second[2]);
   }
 
+  Vec3 centroid(face_descriptor f) const
+  {
+    const auto c = corners(f);
+    return (point(c[0]) + point(c[1]) + point(c[2])) / 3.;
+  }
+
   Vec3 normal(face_descriptor f) const // unit
   {
     const auto c = corners(f);

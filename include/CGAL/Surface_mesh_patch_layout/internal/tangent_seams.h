@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/curved_walls.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
@@ -164,11 +165,7 @@ bool continue_seams_into_blends(const TriangleMesh& tm, VertexPointMap vpm, Face
                                 const IsCrease& is_crease, std::vector<std::size_t>& label)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
-  auto point = [&](typename GT::vertex_descriptor v) { return Vec3::from(get(vpm, v)); };
-  auto centroid = [&](typename GT::face_descriptor f) {
-    const auto h = halfedge(f, tm);
-    return (point(source(h, tm)) + point(target(h, tm)) + point(target(next(h, tm), tm))) * (1. / 3);
-  };
+  const Face_geometry<TriangleMesh, VertexPointMap> geometry(tm, vpm);
   bool changed = false;
   std::vector<typename GT::face_descriptor> stack;
   for(const Tangent_seam& s : seams)
@@ -178,15 +175,13 @@ bool continue_seams_into_blends(const TriangleMesh& tm, VertexPointMap vpm, Face
     if(left_is_wall == right_is_wall || e.is_closed()) continue;
     const std::size_t face_region = left_is_wall ? e.right_region : e.left_region;
     const std::size_t wall_region = left_is_wall ? e.left_region : e.right_region;
-    const Vec3 a = point(source(e.halfedges[s.begin], tm)), b = point(target(e.halfedges[s.end - 1], tm));
+    const Vec3 a = geometry.point(source(e.halfedges[s.begin], tm)), b = geometry.point(target(e.halfedges[s.end - 1], tm));
     const Vec3 along = normalized(b - a);
     Vec3 face_normal; // of the faces of the face's region beside the run
     for(std::size_t j = s.begin; j < s.end; ++j)
     {
       const auto h = e.halfedges[j];
-      const auto f = left_is_wall ? face(opposite(h, tm), tm) : face(h, tm);
-      const auto g = halfedge(f, tm);
-      face_normal += cross(point(target(g, tm)) - point(source(g, tm)), point(target(next(g, tm), tm)) - point(source(g, tm)));
+      face_normal += geometry.normal(left_is_wall ? face(opposite(h, tm), tm) : face(h, tm));
     }
     const Vec3 across = normalized(cross(along, face_normal));
     if(!(squared_norm(across) > 0)) continue;
@@ -197,12 +192,12 @@ bool continue_seams_into_blends(const TriangleMesh& tm, VertexPointMap vpm, Face
     {
       if(rests[k].first >= rests[k].second) continue;
       Vec3 rest_centre;
-      for(std::size_t j = rests[k].first; j < rests[k].second; ++j) rest_centre += point(target(e.halfedges[j], tm));
+      for(std::size_t j = rests[k].first; j < rests[k].second; ++j) rest_centre += geometry.point(target(e.halfedges[j], tm));
       rest_centre = rest_centre * (1. / double(rests[k].second - rests[k].first));
       const Vec3 side = dot(rest_centre - ends[k], across) >= 0 ? across : -across; // towards the rest
       auto beyond = [&](typename GT::face_descriptor f) {
         const std::size_t i = get(fim, f);
-        return label[i] == face_region && !initial[i] && dot(centroid(f) - ends[k], side) > 0;
+        return label[i] == face_region && !initial[i] && dot(geometry.centroid(f) - ends[k], side) > 0;
       };
       stack.clear();
       for(std::size_t j = rests[k].first; j < rests[k].second; ++j)
