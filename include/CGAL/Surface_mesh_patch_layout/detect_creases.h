@@ -35,6 +35,11 @@ namespace internal {
 // between its two sides `crease_reach` mean edge lengths away.
 constexpr double crease_concentration = 0.75;
 constexpr double crease_reach = 4;
+// ... or, where that fails, this many mean edge lengths away: a face narrower than the
+// first reach (a chamfer or a plane strip two or three edges wide between two creases)
+// lets the far geodesics run across the next crease, and the edge then has only part of
+// the turn between its sides; the nearer sides still lie on the faces beside the edge.
+constexpr double crease_near_reach = 2;
 // ... and at least this many times as much as each of its faces turns against its own
 // side there (on a noisy fillet the edge's turn is noise, and each face turns with the
 // fillet towards its side).
@@ -145,7 +150,7 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
   // fillet much more (its turn is spread over its width: a fillet meshed as strips of
   // triangles turns at each strip's edge); across noise hardly at all.
   const Walker walker(tm, vpm);
-  auto far_normal = [&](halfedge_descriptor h) {
+  auto far_normal = [&](halfedge_descriptor h, double reach_edges) {
     const auto f = face(h, tm);
     const auto c = walker.corners(f);
     typename Walker::Face_location start;
@@ -156,7 +161,7 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
     if(dot(dir, point(target(next(h, tm), tm)) - (a + b) * 0.5) < 0) dir = -dir;
     // the faces the geodesic crosses in the second half of its way, weighted by the
     // length it runs in each: one face's normal would be as noisy as the mesh
-    const double reach = crease_reach * mean_edge;
+    const double reach = reach_edges * mean_edge;
     const auto path = walker.walk(start, dir, reach, [](face_descriptor) { return true; });
     Vec3 sum;
     for(std::size_t k = 0; k + 1 < path.points.size(); ++k)
@@ -176,12 +181,20 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
   for(std::size_t i = 0; i < candidates.size(); ++i)
   {
     const halfedge_descriptor h = halfedge(candidates[i].e, tm), o = opposite(h, tm);
-    const Vec3 left = far_normal(h), right = far_normal(o);
-    const double far = angle_between(left, right), turn = candidates[i].turn;
-    // each face turns against its own side much less than across the edge
-    const double side = (std::max)(angle_between(normal(face(h, tm)), left), angle_between(normal(face(o, tm)), right));
+    const double turn = candidates[i].turn;
+    // whether the surface `reach` edges away on either side turns as a crease's does; the
+    // angle between the sides is `far`
+    auto concentrated = [&](double reach, double& far) {
+      const Vec3 left = far_normal(h, reach), right = far_normal(o, reach);
+      far = angle_between(left, right);
+      // each face turns against its own side much less than across the edge
+      const double side = (std::max)(angle_between(normal(face(h, tm)), left), angle_between(normal(face(o, tm)), right));
+      return far >= candidate_angle && turn >= crease_concentration * far && turn >= crease_side_ratio * side;
+    };
+    double far = 0, near_far = 0;
+    const bool at_reach = concentrated(crease_reach, far);
     const bool certain = turn >= certain_angle && (certain_beyond_noise || far >= candidate_angle);
-    crease[i] = certain || (far >= candidate_angle && turn >= crease_concentration * far && turn >= crease_side_ratio * side);
+    crease[i] = at_reach || certain || concentrated(crease_near_reach, near_far);
   }
 
   // the candidates at each vertex (by vertex index; only the candidates' vertices)
@@ -296,7 +309,10 @@ An edge is a crease where the normals of its two faces turn by at least
 away: the mean normals along straightest geodesics from the middle of the edge,
 perpendicular to it, from two to four mean edge lengths away on either side differ by at
 least `sharpness_angle`, the edge has at least three quarters of that turn, and each of
-its faces turns against its own side by at most 1/2.5 of the edge's turn. An edge that
+its faces turns against its own side by at most 1/2.5 of the edge's turn; or, where those
+sides lie beyond the next crease (a chamfer or a plane strip two or three edges wide between
+two creases), the same holds of the mean normals from one to two mean edge lengths away.
+An edge that
 turns by 60 degrees or more is a crease in any case (a blend resolved by fewer than two
 triangles across, or a part meshed so coarsely that the geodesics leave the faces beside
 the edge). A fillet's
