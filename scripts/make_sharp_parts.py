@@ -80,6 +80,24 @@ def obround_plate(length, radius, thickness, hole, r):
     cadgen.fillet(v, cadgen.curves_where(v, cadgen.all_of(cadgen.at_z(thickness), outline)), r)
 
 
+def rounded_rectangle(a, b, R):
+    """Closed outline in the plane z = 0: the rectangle [0, a] x [0, b] with its corners
+    rounded by quarter circles of radius R."""
+    occ = gmsh.model.occ
+    P = [occ.addPoint(x, y, 0) for x, y in ((R, 0), (a - R, 0), (a, R), (a, b - R), (a - R, b), (R, b), (0, b - R), (0, R))]
+    C = [occ.addPoint(x, y, 0) for x, y in ((a - R, R), (a - R, b - R), (R, b - R), (R, R))]
+    return [occ.addLine(P[0], P[1]), occ.addCircleArc(P[1], C[0], P[2]), occ.addLine(P[2], P[3]), occ.addCircleArc(P[3], C[1], P[4]),
+            occ.addLine(P[4], P[5]), occ.addCircleArc(P[5], C[2], P[6]), occ.addLine(P[6], P[7]), occ.addCircleArc(P[7], C[3], P[0])]
+
+
+def rounded_rectangle_plate(a, b, R, t, r):
+    """A plate whose outline is a rectangle with corners rounded by quarter cylinders of
+    radius R (faces of the outline, tangent to the sides); top outline filleted with r,
+    bottom outline sharp."""
+    v = cadgen.extrude_outline(rounded_rectangle(a, b, R), t)
+    cadgen.fillet(v, cadgen.curves_where(v, cadgen.at_z(t)), r)
+
+
 PARTS = [
     ("l_bracket_inner", lambda: l_bracket_inner(0.3), 0.05, 0.3, {}),
     ("l_bracket_inner_noisy", lambda: l_bracket_inner(0.3), 0.05, 0.3, {"variant": "noisy", "noise": 0.05 * 0.05}),
@@ -92,6 +110,11 @@ PARTS = [
     ("step_block", step_block, 0.06, None, {}),
     ("step_block_coarse", step_block, 0.15, None, {"variant": "coarse"}),
     ("small_obround_plate", lambda: obround_plate(2.0, 0.8, 0.5, 0.3, 0.15), 0.04, 0.15, {}),
+    ("rounded_rectangle_plate", lambda: rounded_rectangle_plate(5, 3, 1.0, 0.8, 0.2), 0.05, 0.2, {}),
+    ("rounded_rectangle_plate_noisy", lambda: rounded_rectangle_plate(5, 3, 1.0, 0.8, 0.2), 0.05, 0.2,
+     {"variant": "noisy", "noise": 0.05 * 0.05}),
+    ("rounded_rectangle_plate_coarse", lambda: rounded_rectangle_plate(5, 3, 1.0, 0.8, 0.2), 0.1, 0.2, {"variant": "coarse"}),
+    ("small_rounded_rectangle_plate", lambda: rounded_rectangle_plate(3, 2, 0.6, 0.5, 0.12), 0.04, 0.12, {}),
 ]
 
 if __name__ == "__main__":

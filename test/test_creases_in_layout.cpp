@@ -280,6 +280,22 @@ TEST(CreasesInLayout, RoundedEndsAreFacesThatMeetTheSidesAtTangentSeams)
   expect_every_surface_matched(p, r, 0.97);
 }
 
+TEST(CreasesInLayout, QuarterRoundCornersWithFilletsOfTheirOwnAreFaces)
+{
+  // make_sharp_parts.py small_rounded_rectangle_plate: a 3 x 2 plate, 0.5 thick, whose
+  // outline has corners rounded by quarter cylinders of radius 0.6, tangent to its sides;
+  // the top outline filleted (radius 0.12, five times as curved), the bottom sharp. A
+  // quarter turn is a fillet's turn, but a fillet runs along its arcs: each corner is a
+  // face of the outline, as the B-rep has it, and the fillets run around it.
+  const cad::Part p = cad::load("small_rounded_rectangle_plate");
+  const cad::Pipeline_run r = cad::layout_of(p.mesh);
+  EXPECT_TRUE(cycles_close(r.layout));
+  EXPECT_EQ(r.graph.curved_walls, 4u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), p.count(cad::PLANE));
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
+  expect_every_surface_matched(p, r, 0.97);
+}
+
 TEST(CreasesInLayout, NoisyPartWithoutFilletsKeepsItsPlanes)
 {
   // a plate with a chamfered top outline and no fillet, vertex noise of 5 % of an edge:

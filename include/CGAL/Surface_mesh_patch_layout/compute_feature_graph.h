@@ -190,8 +190,9 @@ fillets on either side then meet along a seam with no node patch between them.
     \cgalParamDefault{25 h^2 (about 60 triangles)}
   \cgalParamNEnd
   \cgalParamNBegin{detect_curved_walls}
-    \cgalParamDescription{whether cylinders that turn at least 150 degrees, much less curved than the blends, are
-      initial regions (see `detect_initial_regions()`), and the tangent seams beside them creases}
+    \cgalParamDescription{whether cylinders much less curved than the blends that turn at least 150 degrees, or
+      less where fillets of their own or creases bound them, are initial regions (see `detect_initial_regions()`),
+      and the tangent seams beside them creases}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parameter_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/partial_walls.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 
@@ -229,7 +230,8 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
       const double k = std::abs(fp.curvature[get(fim, f)].k_max);
       if(k >= fp.tau && k < cap) normal[get(fim, f)] = geometry.normal(f);
     }
-    walls = find_curved_walls(fp.curvature, fp.area, normal, fp.adjacency, fp.tau, band, cap, fp.mean_edge);
+    walls = find_curved_walls(fp.curvature, fp.area, normal, fp.adjacency, fp.tau, band, cap, fp.mean_edge,
+                              Partial_wall_test<TriangleMesh, VertexPointMap, FaceIndexMap>(tm, vpm, fim, fp.adjacency, fp.curvature));
   }
   fp.curved_walls = walls.count;
   fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label, exact, walls.face);
@@ -309,15 +311,31 @@ the spheres and saddles of node blends), of nearly equal curvature (within a fac
 of the least curved one, 2 on a noisy mesh, whose planes and blends are less than 50
 times as curved as each other), that turn at least 150 degrees about their axis (read
 off the length `m` of the area-weighted mean of their unit normals: `sin(a/2) / (a/2) = m`
-for an arc of angle `a`) and are at least two edge lengths high, four on a noisy mesh (their area over their
-arc length), and that the blends are at least 2.5 times as curved as (comparing the
+for an arc of angle `a`) and are at least two edge lengths high and wide, four on a noisy mesh (their area over their
+arc length, and their arc length), and that the blends are at least 2.5 times as curved as (comparing the
 wall's median with the blends'). A fillet turns less: a quarter turn between
-perpendicular faces, 150 degrees only between faces at 30 degrees. What the geometry
-alone leaves open, and what this decides: a plate's rounded end as thick as twice its
-radius is also a fillet between the plate's top and bottom faces, a half turn; it is a
-wall here, as CAD systems model it, a face of the outline, when the blends are 2.5 times
-more curved; otherwise it is a blend. A partial cylinder turning less than 150 degrees (an
-arc of an outline) is a blend.
+perpendicular faces, 150 degrees only between faces at 30 degrees.
+
+A strip that turns less (but at least 20 degrees) is a wall all the same where what lies
+around it is not what lies around a fillet, which is tangent to its two faces along its
+sides and ends in blends of about its own curvature, in creases or at the border: where
+along at least a third of its arcs (the boundary near either end of the strip along its
+axis) faces within two rings are 2.5 times as curved as the strip (fillets of its own
+round it off), or where creases or the border bound at least half of its sides (the
+boundary near either end of its turn). A strip along one of whose sides the faces are
+more curved than it and along the other less is the blur between a face and a blend, and
+no wall.
+
+What the geometry alone leaves open, and what this decides: a plate's rounded end as
+thick as twice its radius is also a fillet between the plate's top and bottom faces, a
+half turn; it is a wall here, as CAD systems model it, a face of the outline, when the
+blends are 2.5 times more curved; otherwise it is a blend. A quarter-round corner of an
+outline whose top edge is filleted with a radius 2.5 times smaller is a wall too (a face
+of the outline, with the fillet running along its arc), though a B-rep kernel makes the
+same surface when it fillets a vertical edge first and the top edges after (a fillet, and
+a blend between fillets). A partial cylinder that turns less than 150 degrees between
+tangent faces with nothing much more curved at its ends (an arc of an outline, a fillet
+whose ends are sharp or meet fillets of its own radius) is a blend.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FaceRegionMap a model of `WritablePropertyMap` from faces to `std::size_t`

@@ -37,9 +37,13 @@ constexpr double noisy_wall_curvature_band = 2;
 // A wall turns at least this far about its axis (radians): a whole cylinder, a half one
 // (a plate's rounded end, tangent to the plate's sides), but not the quarter turn of a
 // fillet between perpendicular faces, nor a fillet between faces at 30 degrees or more.
-constexpr double wall_min_turn = 5 * M_PI / 6;
-// A wall is at least this many mean edge lengths high (its area over its arc length), the
-// second on a noisy mesh: where a wall's curvature rises into a blend's (by a factor 2.5
+// A strip that turns less, but at least partial_wall_min_turn, is a wall only where what
+// lies around it says so (see partial_walls.h); one that turns less than that is no face
+// of its own that curvature tells from a plane (noise on a plane makes strips above the
+// flatness threshold that turn by a few degrees).
+constexpr double wall_min_turn = 5 * M_PI / 6, partial_wall_min_turn = M_PI / 9;
+// A wall is at least this many mean edge lengths high (its area over its arc length) and
+// wide (its arc length), the second on a noisy mesh: where a wall's curvature rises into a blend's (by a factor 2.5
 // or more, see wall_blend_separation) over the blur of a couple of edges, a ring of
 // curvatures within wall_curvature_band of each other is less than an edge high, within
 // noisy_wall_curvature_band less than two.
@@ -86,13 +90,15 @@ inline double wall_curvature_cap(const std::vector<Face_k>& curv, const std::vec
 // The curved walls among the faces at or above the flatness threshold `tau`: connected
 // sets of cylindrical faces of nearly equal curvature (flooded from the least curved face
 // not yet reached, across edges, within `band` of it: wall_curvature_band, or
-// noisy_wall_curvature_band on a noisy mesh) that turn at least wall_min_turn about
-// their axis and are high enough, each one clearly less curved than the other curved
-// faces (the blends). `cap` is wall_curvature_cap(); `normal` holds the unit normal of every face
-// with |k_max| in [tau, cap), by face index.
-inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std::vector<float>& area,
-                                      const std::vector<Vec3f>& normal, const Face_adjacency& adjacency, double tau,
-                                      double band, double cap, double mean_edge)
+// noisy_wall_curvature_band on a noisy mesh) that are high enough and turn at least
+// wall_min_turn about their axis, or less where `is_partial_wall(faces, normal, area,
+// median |k_max|)` says that they are faces all the same, each one clearly less curved
+// than the other curved faces (the blends). `cap` is wall_curvature_cap(); `normal` holds
+// the unit normal of every face with |k_max| in [tau, cap), by face index.
+template <class PartialWallTest>
+Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std::vector<float>& area,
+                               const std::vector<Vec3f>& normal, const Face_adjacency& adjacency, double tau,
+                               double band, double cap, double mean_edge, PartialWallTest&& is_partial_wall)
 {
   Curved_walls out;
   if(!(tau > 0) || !std::isfinite(tau) || !(cap > tau) || !(mean_edge > 0)) return out;
@@ -108,7 +114,8 @@ inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std
   std::vector<char> reached(n, 0), in_candidate(n, 0);
   double wall_k = 0; // |k_max| below which the faces of every candidate lie
   // the candidates' faces, one candidate after the other, and where each one ends
-  std::vector<std::size_t> members, candidate_end, stack;
+  std::vector<std::size_t> members, candidate_end, stack, strip;
+  std::vector<std::pair<double, double>> wall_faces; // (|k_max|, area) of a strip
   for(const std::size_t seed : seeds)
   {
     if(reached[seed]) continue;
@@ -129,7 +136,21 @@ inline Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std
         if(j != Face_adjacency::none && !reached[j] && cylindrical(j) && abs_k(j) < k1) { reached[j] = 1; stack.push_back(j); }
     }
     const double turn = a > 0 ? cylinder_turn_angle(norm(normal_sum) / a) : 0.;
-    if(turn < wall_min_turn || a * k0 / turn < min_height)
+    // high and wide enough: the blur between a wall and the plane it runs on into is a strip
+    // of curvatures within the band too, as high as the wall but less than an edge wide
+    bool wall = turn > 0 && a * k0 / turn >= min_height && turn / k0 >= min_height;
+    if(wall && turn < wall_min_turn)
+    {
+      wall = turn >= partial_wall_min_turn;
+      if(wall)
+      {
+        strip.assign(members.begin() + std::ptrdiff_t(begin), members.end());
+        wall_faces.clear();
+        for(const std::size_t i : strip) wall_faces.emplace_back(abs_k(i), area[i]);
+        wall = is_partial_wall(strip, normal, area, weighted_quantile(wall_faces, 0.5));
+      }
+    }
+    if(!wall)
     {
       members.resize(begin);
       continue;

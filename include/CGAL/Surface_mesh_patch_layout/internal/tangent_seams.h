@@ -51,6 +51,10 @@ constexpr std::size_t tangent_seam_min_run = 3;
 // stretch of their boundary is no blend edge of its own; noise on a blend's boundary
 // makes short runs only.
 constexpr double tangent_seam_min_share = 1. / 3;
+// Where a seam runs on across a blend, the faces given to the wall lie within this many
+// times the reach of the rest of the graph's edge from the end of the seam (the rest
+// runs across the blend's lower half; the half of a face beyond it is in).
+constexpr double seam_blend_reach = 1.5;
 
 // The curvature of every region that is a curved wall, 0 for the others: a region is a
 // wall when most of its initial faces' area is on one (`wall`), and its curvature is the
@@ -192,12 +196,22 @@ bool continue_seams_into_blends(const TriangleMesh& tm, VertexPointMap vpm, Face
     {
       if(rests[k].first >= rests[k].second) continue;
       Vec3 rest_centre;
-      for(std::size_t j = rests[k].first; j < rests[k].second; ++j) rest_centre += geometry.point(target(e.halfedges[j], tm));
+      double rest_reach = 0; // how far the rest gets from the end of the run
+      for(std::size_t j = rests[k].first; j < rests[k].second; ++j)
+      {
+        const Vec3 p = geometry.point(target(e.halfedges[j], tm));
+        rest_centre += p;
+        rest_reach = (std::max)(rest_reach, distance(p, ends[k]));
+      }
       rest_centre = rest_centre * (1. / double(rests[k].second - rests[k].first));
       const Vec3 side = dot(rest_centre - ends[k], across) >= 0 ? across : -across; // towards the rest
+      // the part of the blend the rest runs across: within its reach of the end (beyond it,
+      // the free faces of the face's region are the strips along its other blends)
+      const double reach = seam_blend_reach * rest_reach;
       auto beyond = [&](typename GT::face_descriptor f) {
         const std::size_t i = get(fim, f);
-        return label[i] == face_region && !initial[i] && dot(geometry.centroid(f) - ends[k], side) > 0;
+        const Vec3 c = geometry.centroid(f);
+        return label[i] == face_region && !initial[i] && dot(c - ends[k], side) > 0 && distance(c, ends[k]) <= reach;
       };
       stack.clear();
       for(std::size_t j = rests[k].first; j < rests[k].second; ++j)
