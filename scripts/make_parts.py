@@ -8,7 +8,9 @@ For each part writes NAME.off and NAME.gt (one line per OFF face: '<B-rep surfac
 <class>', class 0 = plane (face patch), 1 = fillet (blend between two or more planes),
 2 = node blend (any other blend), 4 = blend cut open by the mesh border).
 
-Usage: /usr/bin/python3 scripts/make_parts.py OUTDIR [NAME ...]
+Usage: /usr/bin/python3 scripts/make_parts.py [--coarse F] OUTDIR [NAME ...]
+  --coarse F: mesh every part with F times its edge length, as NAME_coarse (the coarse
+  meshes of issue 26: F = 2.5 gives one to three edges per fillet radius).
 Needs Debian's gmsh and python3-gmsh."""
 import math
 import os
@@ -294,14 +296,22 @@ def write_part(outdir, name, build, size, options):
 
 
 def main():
-    outdir = sys.argv[1] if len(sys.argv) > 1 else "data"
-    names = sys.argv[2:] or list(PARTS)
+    args = sys.argv[1:]
+    coarse = None
+    if args[:1] == ["--coarse"]:
+        coarse = float(args[1])
+        args = args[2:]
+    outdir = args[0] if args else "data"
+    names = args[1:] or list(PARTS)
     os.makedirs(outdir, exist_ok=True)
     gmsh.initialize()
     gmsh.option.setNumber("General.Terminal", 0)
     for name in names:
         build, size, options = PARTS[name]
-        write_part(outdir, name, build, size, options)
+        if coarse:
+            write_part(outdir, name + "_coarse", build, size * coarse, options)
+        else:
+            write_part(outdir, name, build, size, options)
     gmsh.finalize()
 
 

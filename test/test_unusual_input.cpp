@@ -481,13 +481,18 @@ TEST(UnusualInput, FlatEverywhereIsOnePatchInsideItsBorder)
   invariants::expect_layout_invariants(m, r.graph, r.layout, "square");
 }
 
-TEST(UnusualInput, VeryCoarseMeshStillGetsAValidLayout)
+TEST(UnusualInput, VeryCoarseMeshKeepsItsFaces)
 {
-  // two triangles across a fillet: too coarse to tell the side faces from the fillets
-  // (the layout merges them), but the layout is valid
+  // about two triangles across a fillet (edges 0.3, radius 0.4): the faces' flat parts
+  // are a few triangles each, far fewer than a noisy mesh needs to tell a face from noise,
+  // but on a clean mesh they are faces all the same: the box keeps its six faces, twelve
+  // fillets and eight node blends, as its B-rep has them
   const cad::Part p = cad::load("coarse_box");
   const Result r = cad::layout_of(p.mesh);
-  EXPECT_GE(r.graph.regions.size(), 2u);
+  expect_counts(r, 6, 12, 8, "coarse box");
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), p.count(cad::PLANE));
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), p.count(cad::FILLET));
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), p.count(cad::NODE_BLEND));
   invariants::expect_layout_invariants(p.mesh, r.graph, r.layout, "coarse box");
 }
 

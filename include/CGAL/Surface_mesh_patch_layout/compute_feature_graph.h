@@ -187,7 +187,7 @@ fillets on either side then meet along a seam with no node patch between them.
   \cgalParamNBegin{minimum_region_area}
     \cgalParamDescription{flat components of smaller area are noise and seed no region}
     \cgalParamType{`double`, at least 0}
-    \cgalParamDefault{25 h^2 (about 60 triangles)}
+    \cgalParamDefault{4 h^2 (about 10 triangles) on a clean mesh, 25 h^2 (about 60) on a noisy one (see `detect_initial_regions()`)}
   \cgalParamNEnd
   \cgalParamNBegin{detect_curved_walls}
     \cgalParamDescription{whether cylinders much less curved than the blends that turn at least 150 degrees, or

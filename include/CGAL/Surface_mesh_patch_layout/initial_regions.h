@@ -212,7 +212,10 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   fp.mean_edge = mean_edge_length(tm, vpm);
   const Curvature_classes classes = face_curvature_classes(fp.curvature, fp.area, fp.mean_edge);
   fp.tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold), otsu_flatness_threshold(classes));
-  fp.min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area), 25 * fp.mean_edge * fp.mean_edge);
+  // noise makes flat components of a few triangles on a noisy mesh only
+  const bool clean_mesh = classes.separation() >= clean_mesh_separation;
+  fp.min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area),
+                                 (clean_mesh ? 4 : 25) * fp.mean_edge * fp.mean_edge);
   const Exactly_flat exact = fp.tau > 0 && std::isfinite(fp.tau) ? exactly_flat_faces(tm, vpm, fim, fp.adjacency, fp.curvature, fp.tau)
                                                                   : Exactly_flat();
   Curved_walls walls;
@@ -294,6 +297,11 @@ double default_flatness_threshold(const TriangleMesh& tm, const NamedParameters&
 Detects the initial regions `I_i` of the paper's §3.2: the connected components (faces
 adjacent across an edge) of the flat faces, those with `|k_max| < tau`. Components of area
 below `minimum_region_area` are noise, not faces of the part: their faces get `no_region`.
+On a clean mesh (whose planes and blends lie 50 times or more apart in curvature, see
+`default_flatness_threshold()`) noise makes no flat component, and the default keeps
+those of a few triangles: on a coarse mesh a face between fillets two or three triangles
+wide is no more than that (a box at two edges per fillet radius keeps its six faces). On
+a noisy one it takes about 60 triangles.
 
 A plane strip about two edges wide between two fillets has no face whose curvature,
 blurred over an edge length, is below `tau`. On a clean mesh its faces that lie in the
@@ -359,7 +367,7 @@ whose ends are sharp or meet fillets of its own radius) is a blend.
   \cgalParamNBegin{minimum_region_area}
     \cgalParamDescription{flat components of smaller area are noise and form no region}
     \cgalParamType{`double`, at least 0}
-    \cgalParamDefault{25 times the squared mean edge length (about 60 triangles)}
+    \cgalParamDefault{4 times the squared mean edge length (about 10 triangles) on a clean mesh, 25 times (about 60) on a noisy one}
   \cgalParamNEnd
   \cgalParamNBegin{detect_curved_walls}
     \cgalParamDescription{whether curved walls are initial regions; without, a wall is grown
