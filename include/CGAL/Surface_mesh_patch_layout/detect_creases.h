@@ -183,18 +183,19 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
     const halfedge_descriptor h = halfedge(candidates[i].e, tm), o = opposite(h, tm);
     const double turn = candidates[i].turn;
     // whether the surface `reach` edges away on either side turns as a crease's does; the
-    // angle between the sides is `far`
-    auto concentrated = [&](double reach, double& far) {
+    // angle between the sides goes to `far` when asked for
+    auto concentrated = [&](double reach, double* far_out) {
       const Vec3 left = far_normal(h, reach), right = far_normal(o, reach);
-      far = angle_between(left, right);
+      const double far = angle_between(left, right);
+      if(far_out) *far_out = far;
       // each face turns against its own side much less than across the edge
       const double side = (std::max)(angle_between(normal(face(h, tm)), left), angle_between(normal(face(o, tm)), right));
       return far >= candidate_angle && turn >= crease_concentration * far && turn >= crease_side_ratio * side;
     };
-    double far = 0, near_far = 0;
-    const bool at_reach = concentrated(crease_reach, far);
+    double far = 0;
+    const bool at_reach = concentrated(crease_reach, &far);
     const bool certain = turn >= certain_angle && (certain_beyond_noise || far >= candidate_angle);
-    crease[i] = at_reach || certain || concentrated(crease_near_reach, near_far);
+    crease[i] = at_reach || certain || concentrated(crease_near_reach, nullptr);
   }
 
   // the candidates at each vertex (by vertex index; only the candidates' vertices)

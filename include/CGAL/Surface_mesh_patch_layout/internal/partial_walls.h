@@ -15,6 +15,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/internal/curved_walls.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_adjacency.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/face_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/surface_fits.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
@@ -44,9 +45,9 @@ constexpr double partial_wall_blend_share = 1. / 3;
 constexpr double partial_wall_sharp_side_share = 0.5;
 
 // Tells, for the strips that find_curved_walls() found too little turned, whether what
-// lies around them makes them faces (see above). It reads the mesh for the boundary
-// edges' directions and for the creases: on a mesh cut along its creases the face
-// neighbours `adjacency` have no neighbour across a crease.
+// lies around them makes them faces (see above). It reads the mesh for where the boundary
+// edges lie and for the creases: on a mesh cut along its creases the face neighbours
+// `adjacency` have no neighbour across a crease.
 template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
 class Partial_wall_test
 {
@@ -56,7 +57,7 @@ class Partial_wall_test
 public:
   Partial_wall_test(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const Face_adjacency& adjacency,
                     const std::vector<Face_k>& curv)
-    : tm_(tm), vpm_(vpm), fim_(fim), adjacency_(adjacency), curv_(curv)
+    : tm_(tm), vpm_(vpm), fim_(fim), geometry_(tm, vpm), adjacency_(adjacency), curv_(curv)
   {}
 
   // Whether the strip of faces `members` (face indices) with unit normals `normal` (by face
@@ -78,7 +79,7 @@ public:
     double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min, a_min = t_min, a_max = -t_min;
     for(std::size_t i : members)
     {
-      const double t = dot(centroid(face_of_[i]), axis), a = turn_of(i);
+      const double t = dot(geometry_.centroid(face_of_[i]), axis), a = turn_of(i);
       t_min = (std::min)(t_min, t); t_max = (std::max)(t_max, t);
       a_min = (std::min)(a_min, a); a_max = (std::max)(a_max, a);
     }
@@ -125,13 +126,6 @@ private:
     face_of_.resize(adjacency_.size());
     member_.assign(adjacency_.size(), 0);
     for(auto f : faces(tm_)) face_of_[get(fim_, f)] = f;
-  }
-
-  Vec3 centroid(face_descriptor f) const
-  {
-    const auto h = halfedge(f, tm_);
-    return (Vec3::from(get(vpm_, source(h, tm_))) + Vec3::from(get(vpm_, target(h, tm_))) +
-            Vec3::from(get(vpm_, target(next(h, tm_), tm_)))) * (1. / 3);
   }
 
   bool is_neighbour(std::size_t i, std::size_t j) const
@@ -183,6 +177,7 @@ private:
   const TriangleMesh& tm_;
   VertexPointMap vpm_;
   FaceIndexMap fim_;
+  Face_geometry<TriangleMesh, VertexPointMap> geometry_;
   const Face_adjacency& adjacency_;
   const std::vector<Face_k>& curv_;
   std::vector<face_descriptor> face_of_; // by face index
