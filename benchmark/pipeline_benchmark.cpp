@@ -44,6 +44,10 @@
 
 #include <malloc.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
 #include <array>
 #include <atomic>
 #include <cstdio>
@@ -129,11 +133,42 @@ struct Part
   std::vector<K::Point_3> soup_points, work_points;
   std::vector<std::array<std::size_t, 3>> soup_triangles, work_triangles;
   Mesh spatial;
+  // the stages' inputs on `spatial`, as the tool computes them (creases first)
+  std::vector<bool> spatial_crease;
+  std::vector<Curvatures> spatial_curv;
+  PL::Feature_graph<Mesh> spatial_graph;
+  std::vector<PL::Feature_curve<Mesh, K::FT>> spatial_curves;
+  PL::Patch_layout<Mesh, K::FT> spatial_layout;
 };
 
 auto vmap(Part& p) { return boost::make_iterator_property_map(p.vertex_curv.begin(), get(boost::vertex_index, p.mesh)); }
 auto fmap(Part& p) { return boost::make_iterator_property_map(p.face_curv.begin(), get(boost::face_index, p.mesh)); }
 auto rmap(std::vector<std::size_t>& r, const Mesh& m) { return boost::make_iterator_property_map(r.begin(), get(boost::face_index, m)); }
+auto spatial_fmap(Part& p) { return boost::make_iterator_property_map(p.spatial_curv.begin(), get(boost::face_index, p.spatial)); }
+auto spatial_creases(Part& p) { return boost::make_iterator_property_map(p.spatial_crease.begin(), get(boost::edge_index, p.spatial)); }
+const auto parallel_mode = CGAL::parameters::concurrency_tag(CGAL::Parallel_if_available_tag());
+
+// 1, 2 and all the machine's threads (fewer where it has fewer)
+std::vector<std::size_t> thread_counts()
+{
+  const std::size_t all = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::size_t> counts{1};
+  if(all >= 2) counts.push_back(2);
+  if(all > 2) counts.push_back(all);
+  return counts;
+}
+
+// The tool's first stage on p.spatial, in the parallel modes: the creases, then the face
+// curvatures, which do not cross them. Returns whether there are creases.
+bool spatial_curvatures(Part& p)
+{
+  p.spatial_crease.assign(p.spatial.number_of_edges(), false);
+  p.spatial_curv.resize(p.spatial.number_of_faces());
+  const bool creases = PL::detect_creases(p.spatial, spatial_creases(p), parallel_mode) > 0;
+  if(creases) PL::estimate_face_principal_curvatures(p.spatial, spatial_fmap(p), parallel_mode.edge_is_feature_map(spatial_creases(p)));
+  else        PL::estimate_face_principal_curvatures(p.spatial, spatial_fmap(p), parallel_mode);
+  return creases;
+}
 
 std::unique_ptr<Part> load(const std::string& path)
 {
@@ -184,6 +219,13 @@ std::unique_ptr<Part> load(const std::string& path)
   p->curves = PL::smooth_feature_curves(p->mesh, p->graph, CGAL::parameters::face_curvature_map(fmap(*p)));
   p->layout = PL::compute_patch_layout(p->mesh, p->graph, p->curves,
                                        CGAL::parameters::face_curvature_map(fmap(*p)));
+  spatial_curvatures(*p);
+  std::vector<std::size_t> r(p->spatial.number_of_faces());
+  p->spatial_graph = PL::compute_feature_graph(p->spatial, rmap(r, p->spatial),
+                                               parallel_mode.face_curvature_map(spatial_fmap(*p)).edge_is_feature_map(spatial_creases(*p)));
+  p->spatial_curves = PL::smooth_feature_curves(p->spatial, p->spatial_graph, parallel_mode.face_curvature_map(spatial_fmap(*p)));
+  p->spatial_layout = PL::compute_patch_layout(p->spatial, p->spatial_graph, p->spatial_curves,
+                                               parallel_mode.face_curvature_map(spatial_fmap(*p)));
   return p;
 }
 
@@ -200,7 +242,7 @@ std::size_t whole_pipeline(Mesh& m)
                                                                                                         get(boost::face_index, m));
   PL::estimate_face_principal_curvatures(m, fcm, tag);
   std::vector<std::size_t> r(m.number_of_faces());
-  auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm));
+  auto g = PL::compute_feature_graph(m, rmap(r, m), CGAL::parameters::face_curvature_map(fcm).concurrency_tag(ConcurrencyTag()));
   auto layout = PL::compute_patch_layout(m, g, CGAL::parameters::face_curvature_map(fcm).concurrency_tag(ConcurrencyTag()));
   fcm = {}; // the cut needs no curvatures
   auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
@@ -283,21 +325,30 @@ void register_stage(const std::string& stage, Part* p, Stage stage_fn, bool with
 class Summary_reporter : public benchmark::ConsoleReporter
 {
 public:
-  struct Result { double ns_per_triangle = 0, memory_ratio = 0; };
+  struct Result { double ns_per_triangle = 0, memory_ratio = 0, triangles = 0; };
   std::map<std::string, std::map<std::string, Result>> by_part; // part -> stage -> result
+  std::set<std::string> repeated; // the benchmarks whose median is in by_part
 
   void ReportRuns(const std::vector<Run>& runs) override
   {
     benchmark::ConsoleReporter::ReportRuns(runs);
     for(const Run& run : runs)
     {
-      const std::string name = run.benchmark_name();
+      // with --benchmark_repetitions, the median of the repetitions
+      const bool median = run.run_type == Run::RT_Aggregate;
+      if(median && run.aggregate_name != "median") continue;
+      const std::string name = run.run_name.str();
+      if(!median && repeated.count(name)) continue;
+      if(median) repeated.insert(name);
       const std::size_t slash = name.find('/');
       if(slash == std::string::npos || run.iterations == 0) continue;
       Result r;
       auto it = run.counters.find("triangles");
       if(it != run.counters.end() && it->second.value > 0)
+      {
         r.ns_per_triangle = run.GetAdjustedRealTime() * 1e6 / it->second.value; // the unit is ms
+        r.triangles = it->second.value;
+      }
       auto m = run.counters.find("memory_ratio");
       if(m != run.counters.end()) r.memory_ratio = m->second.value;
       by_part[name.substr(slash + 1)][name.substr(0, slash)] = r;
@@ -350,6 +401,38 @@ public:
                    all = get("all_whole_pipeline_spatial_order_parallel").ns_per_triangle;
       if(!(one > 0) || !(all > 0)) continue;
       std::printf("| %s | %.2f | %.2f | %.2fx |\n", part.first.c_str(), one * 1e-3, all * 1e-3, one / all);
+    }
+    // per stage, as the tool runs it, at 1, 2 and all threads
+    const std::vector<std::size_t> counts = thread_counts();
+    std::printf("\n| part | stage");
+    for(std::size_t n : counts) std::printf(" | %zu thread%s (ms)", n, n == 1 ? "" : "s");
+    for(std::size_t k = 1; k < counts.size(); ++k) std::printf(" | speed-up on %zu", counts[k]);
+    std::printf(" |\n|---|---");
+    for(std::size_t k = 0; k < 2 * counts.size() - 1; ++k) std::printf("|---");
+    std::printf("|\n");
+    for(const auto& part : by_part)
+    {
+      std::vector<double> total(counts.size(), 0.);
+      bool complete = true;
+      auto row = [&](const std::string& stage, const std::vector<double>& ms) {
+        std::printf("| %s | %s", part.first.c_str(), stage.c_str());
+        for(double t : ms) std::printf(" | %.0f", t);
+        for(std::size_t k = 1; k < ms.size(); ++k) std::printf(" | %.2fx", ms[0] / ms[k]);
+        std::printf(" |\n");
+      };
+      for(const char* stage : {"curvatures", "feature_graph", "smoothing", "patch_layout", "cutting", "cell_geometry"})
+      {
+        std::vector<double> ms;
+        for(std::size_t n : counts)
+        {
+          auto it = part.second.find("t" + std::to_string(n) + "_" + stage);
+          ms.push_back(it == part.second.end() ? 0. : it->second.ns_per_triangle * it->second.triangles * 1e-6);
+        }
+        if(!(ms[0] > 0)) { complete = false; continue; }
+        for(std::size_t k = 0; k < ms.size(); ++k) total[k] += ms[k];
+        row(stage, ms);
+      }
+      if(complete && total[0] > 0) row("all six", total);
     }
   }
 };
@@ -477,6 +560,54 @@ int main(int argc, char** argv)
       auto g = PL::compute_feature_graph(q.mesh, rmap(r, q.mesh));
       benchmark::DoNotOptimize(g.nodes.data());
     });
+#ifdef CGAL_LINKED_WITH_TBB
+    // The stages as the tool runs them (in spatial order, parallel modes), on at most 1, 2
+    // and all threads: the speed-up per stage. Named tN_STAGE/PART.
+    for(const std::size_t threads : thread_counts())
+    {
+      const std::string t = "t" + std::to_string(threads) + "_";
+      auto limited = [threads](auto stage_fn) {
+        return [threads, stage_fn](Part& q) {
+          const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+          stage_fn(q);
+        };
+      };
+      register_stage(t + "curvatures", p, limited([](Part& q) { benchmark::DoNotOptimize(spatial_curvatures(q)); }), false);
+      register_stage(t + "feature_graph", p, limited([](Part& q) {
+        std::vector<std::size_t> r(q.spatial.number_of_faces());
+        auto g = PL::compute_feature_graph(q.spatial, rmap(r, q.spatial),
+                                           parallel_mode.face_curvature_map(spatial_fmap(q)).edge_is_feature_map(spatial_creases(q)));
+        benchmark::DoNotOptimize(g.nodes.data());
+      }), false);
+      register_stage(t + "smoothing", p, limited([](Part& q) {
+        auto curves = PL::smooth_feature_curves(q.spatial, q.spatial_graph, parallel_mode.face_curvature_map(spatial_fmap(q)));
+        benchmark::DoNotOptimize(curves.data());
+      }), false);
+      register_stage(t + "patch_layout", p, limited([](Part& q) {
+        auto layout = PL::compute_patch_layout(q.spatial, q.spatial_graph, q.spatial_curves,
+                                               parallel_mode.face_curvature_map(spatial_fmap(q)));
+        benchmark::DoNotOptimize(layout.curves.data());
+      }), false);
+      auto cut_spatial = [](Part& q) {
+        Mesh& m = q.work;
+        auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+        auto type = m.add_property_map<Mesh::Face_index, PL::Cell_type>("f:type").first;
+        auto source = m.add_property_map<Mesh::Face_index, std::size_t>("f:source").first;
+        PL::split_along_patch_layout(m, q.spatial_graph, q.spatial_layout, patch, type, source);
+      };
+      register_stage(t + "cutting", p, limited(cut_spatial), false, [](Part& q) { q.work = q.spatial; });
+      register_stage(t + "cell_geometry", p, limited([](Part& q) {
+        const auto fim = get(boost::face_index, q.work);
+        const auto cells = PL::fit_cell_geometry(q.work, boost::make_iterator_property_map(q.cut_cell.begin(), fim),
+                                                 boost::make_iterator_property_map(q.cut_type.begin(), fim), q.cut_cells, parallel_mode);
+        benchmark::DoNotOptimize(cells.data());
+      }), false, [cut_spatial](Part& q) {
+        q.work = q.spatial;
+        cut_spatial(q);
+        keep_cut_cells(q, q.spatial_layout.cells.size());
+      });
+    }
+#endif
     if(!peers) continue;
     register_stage("peer_jet_fitting_curvatures", p, [](Part& q) {
       std::vector<peers::Jet_curvatures> c;

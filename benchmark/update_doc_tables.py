@@ -5,13 +5,16 @@
 both show the numbers of one benchmark run and none is copied by hand:
 
     pipeline_benchmark --part=DIR/slot_10k.off --part=DIR/slot_100k.off ... > run.txt
-    /usr/bin/python3 benchmark/update_doc_tables.py run.txt [more.txt ...]
+    /usr/bin/python3 benchmark/update_doc_tables.py [--partial] run.txt [more.txt ...]
 
 Each table of the outputs whose header is known (see TABLES) replaces the lines between
 the markers <!-- table NAME: ... --> and <!-- end of table NAME --> in README.md and in
 doc/Surface_mesh_patch_layout/Surface_mesh_patch_layout.txt; rows of later outputs
-replace rows of the same part in earlier ones. A file without the markers of a table is
-left as it is; a table no output has is an error, so that no stale table stays."""
+replace rows of the same part (and stage, in the per-stage table) in earlier ones. A file
+without the markers of a table is left as it is; a table no output has is an error, so
+that no stale table stays, unless --partial is given (for a run of some of the
+benchmarks, e.g. --benchmark_filter='^t[0-9]+_|all_whole_pipeline_spatial' for the two
+tables of the cores): the documents' other tables are then left as they are."""
 
 import os
 import re
@@ -22,7 +25,10 @@ TABLES = {
     "pipeline-speed": "| part | whole pipeline (us/tri) | memory / mesh |",
     "tool-wait": "| part | whole pipeline in spatial order (us/tri) | tool end to end",
     "pipeline-cores": "| part | whole pipeline in spatial order, one core",
+    "stage-cores": "| part | stage | 1 thread (ms)",
 }
+# the leading columns that name a row (the others are numbers)
+KEY_COLUMNS = {"stage-cores": 2}
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 DOCUMENTS = [os.path.join(ROOT, "README.md"),
              os.path.join(ROOT, "doc", "Surface_mesh_patch_layout", "Surface_mesh_patch_layout.txt")]
@@ -40,22 +46,29 @@ def tables_in(text):
             for row in lines[i + 2:]:
                 if not row.startswith("| "):
                     break
-                rows[row.split("|")[1].strip()] = row
-            found[name] = (line, lines[i + 1], rows)
+                cells = [c.strip() for c in row.split("|")[1:1 + KEY_COLUMNS.get(name, 1)]]
+                rows[tuple(cells)] = row
+            if rows:  # a header alone (its benchmarks not run) is no table
+                found[name] = (line, lines[i + 1], rows)
     return found
 
 
-def part_order(part):
-    """slot_10k before slot_100k: by the number in the name, then by the name."""
+def part_order(key):
+    """slot_10k before slot_100k: by the number in the part's name, then by the name (the
+    rows of one part, e.g. its stages, keep their order)."""
+    part = key[0]
     m = re.search(r"(\d+)k", part)
     return (int(m.group(1)) if m else 0, part)
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit("usage: update_doc_tables.py BENCHMARK_OUTPUT...")
+    args = sys.argv[1:]
+    partial = "--partial" in args
+    args = [a for a in args if a != "--partial"]
+    if not args:
+        sys.exit("usage: update_doc_tables.py [--partial] BENCHMARK_OUTPUT...")
     merged = {}
-    for path in sys.argv[1:]:
+    for path in args:
         with open(path) as f:
             for name, (header, separator, rows) in tables_in(f.read()).items():
                 if name in merged:
@@ -71,6 +84,8 @@ def main():
             if not begin or not end:
                 continue
             if name not in merged:
+                if partial:
+                    continue
                 sys.exit("%s has the table %s, which no benchmark output holds" % (path, name))
             header, separator, rows = merged[name]
             table = "\n".join([header, separator] + [rows[p] for p in sorted(rows, key=part_order)]) + "\n"

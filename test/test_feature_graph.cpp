@@ -8,6 +8,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/extract_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
+#include <CGAL/Surface_mesh_patch_layout/detect_creases.h>
 #include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
 #include <CGAL/Surface_mesh_patch_layout/region_growing.h>
 
@@ -32,6 +33,7 @@ typedef Mesh::Face_index face_descriptor;
 typedef Mesh::Vertex_index vertex_descriptor;
 typedef Mesh::Halfedge_index halfedge_descriptor;
 typedef PL::Feature_graph<Mesh> Graph;
+typedef PL::Principal_curvatures<K> Curvatures;
 
 namespace {
 
@@ -575,3 +577,49 @@ TEST(FeatureGraph, FormerNameOfExtractFromPartitionGivesTheSameGraph)
   EXPECT_EQ(before.nodes.size(), now.nodes.size());
   EXPECT_EQ(before.face_regions, now.face_regions);
 }
+
+#ifdef CGAL_LINKED_WITH_TBB
+// The parallel passes of crease detection, face curvatures (cut along the creases) and
+// the feature graph give the sequential results bit for bit, on parts with creases,
+// curved walls and noise.
+TEST(FeatureGraph, ParallelEqualsSequential)
+{
+  for(const char* name : {"chamfered_block_noisy", "small_slot", "small_rounded_rectangle_plate"})
+  {
+    SCOPED_TRACE(name);
+    const cad::Part p = cad::load(name);
+    const auto par = CGAL::parameters::concurrency_tag(CGAL::Parallel_tag());
+    std::vector<bool> crease_seq(p.mesh.number_of_edges()), crease_par(p.mesh.number_of_edges());
+    const auto eim = get(boost::edge_index, p.mesh);
+    const std::size_t creases = PL::detect_creases(p.mesh, boost::make_iterator_property_map(crease_seq.begin(), eim));
+    EXPECT_EQ(PL::detect_creases(p.mesh, boost::make_iterator_property_map(crease_par.begin(), eim), par), creases);
+    EXPECT_EQ(crease_seq, crease_par);
+
+    std::vector<Curvatures> seq(p.mesh.number_of_faces()), parallel(p.mesh.number_of_faces());
+    const auto fim = get(boost::face_index, p.mesh);
+    const auto crease_map = boost::make_iterator_property_map(crease_seq.begin(), eim);
+    const double r = PL::estimate_face_principal_curvatures(p.mesh, boost::make_iterator_property_map(seq.begin(), fim),
+                                                            CGAL::parameters::edge_is_feature_map(crease_map));
+    EXPECT_EQ(PL::estimate_face_principal_curvatures(p.mesh, boost::make_iterator_property_map(parallel.begin(), fim),
+                                                     par.edge_is_feature_map(crease_map)), r);
+    for(std::size_t i = 0; i < seq.size(); ++i)
+    {
+      ASSERT_EQ(seq[i].k_max, parallel[i].k_max) << "face " << i;
+      ASSERT_EQ(seq[i].k_min, parallel[i].k_min) << "face " << i;
+      ASSERT_EQ(seq[i].d_max, parallel[i].d_max) << "face " << i;
+    }
+
+    std::vector<std::size_t> region_seq(p.mesh.number_of_faces()), region_par(p.mesh.number_of_faces());
+    const Graph a = PL::compute_feature_graph(p.mesh, boost::make_iterator_property_map(region_seq.begin(), fim));
+    const Graph b = PL::compute_feature_graph(p.mesh, boost::make_iterator_property_map(region_par.begin(), fim), par);
+    EXPECT_GT(a.regions.size(), 1u);
+    EXPECT_EQ(region_seq, region_par);
+    EXPECT_EQ(a.face_regions, b.face_regions);
+    EXPECT_EQ(a.creases, b.creases);
+    EXPECT_EQ(a.edges.size(), b.edges.size());
+    EXPECT_EQ(a.nodes.size(), b.nodes.size());
+    EXPECT_EQ(a.flatness_threshold, b.flatness_threshold);
+    EXPECT_EQ(a.stability_threshold, b.stability_threshold);
+  }
+}
+#endif

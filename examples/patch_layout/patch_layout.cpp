@@ -126,7 +126,8 @@ Curvature_result compute_curvatures(const Mesh& mesh, const Tool_options& o)
   r.crease.assign(mesh.number_of_edges(), false);
   auto creases = boost::make_iterator_property_map(r.crease.begin(), get(boost::edge_index, mesh));
   const bool any_crease = o.sharpness_angle < 180 &&
-                          PL::detect_creases(mesh, creases, CGAL::parameters::sharpness_angle(o.sharpness_angle)) > 0;
+                          PL::detect_creases(mesh, creases, CGAL::parameters::sharpness_angle(o.sharpness_angle)
+                                                                     .concurrency_tag(CGAL::Parallel_if_available_tag())) > 0;
   // without --curvature-radius the library picks the radius (larger on noisy meshes)
   const auto parallel = CGAL::parameters::concurrency_tag(CGAL::Parallel_if_available_tag());
   auto with_radius = [&](auto&& estimate) { return o.ball_radius ? estimate(parallel.ball_radius(*o.ball_radius)) : estimate(parallel); };
@@ -157,7 +158,7 @@ Feature_graph_result compute_regions(const Mesh& mesh, const Curvature_result& c
   const Face_curvature_map& fcm = c.face;
   // only the thresholds the user gave are passed: the others take the library defaults
   auto creases = boost::make_iterator_property_map(c.crease.begin(), get(boost::edge_index, mesh));
-  auto np = CGAL::parameters::face_curvature_map(fcm).edge_is_feature_map(creases);
+  auto np = CGAL::parameters::face_curvature_map(fcm).edge_is_feature_map(creases).concurrency_tag(CGAL::Parallel_if_available_tag());
   if(o.tau && o.t) r.graph = PL::compute_feature_graph(mesh, region_map, np.flatness_threshold(*o.tau).stability_threshold(*o.t));
   else if(o.tau)   r.graph = PL::compute_feature_graph(mesh, region_map, np.flatness_threshold(*o.tau));
   else if(o.t)     r.graph = PL::compute_feature_graph(mesh, region_map, np.stability_threshold(*o.t));

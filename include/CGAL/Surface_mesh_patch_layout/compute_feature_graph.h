@@ -189,6 +189,13 @@ fillets on either side then meet along a seam with no node patch between them.
     \cgalParamType{`double`, at least 0}
     \cgalParamDefault{4 h^2 (about 10 triangles) on a clean mesh, 25 h^2 (about 60) on a noisy one (see `detect_initial_regions()`)}
   \cgalParamNEnd
+  \cgalParamNBegin{concurrency_tag}
+    \cgalParamDescription{runs the passes over the faces (the input checks, the face areas, neighbours and
+      curvatures, and the curvature estimate when no `face_curvature_map` is given) in parallel with TBB; the
+      growing of the regions and the graph's extraction stay sequential. The result is the same, bit for bit.}
+    \cgalParamType{`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`}
+    \cgalParamDefault{`CGAL::Sequential_tag`}
+  \cgalParamNEnd
   \cgalParamNBegin{detect_curved_walls}
     \cgalParamDescription{whether cylinders much less curved than the blends that turn at least 150 degrees, or
       less where fillets of their own or creases bound them, are initial regions (see `detect_initial_regions()`),
@@ -212,14 +219,15 @@ Feature_graph<TriangleMesh> compute_feature_graph(const TriangleMesh& tm, FaceRe
                                     get_const_property_map(CGAL::vertex_point, tm));
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
-  internal::check_input_mesh(tm, vpm, "compute_feature_graph");
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
+  internal::check_input_mesh<Concurrency_tag>(tm, vpm, "compute_feature_graph");
   if constexpr(internal::has_region_parameters<NamedParameters>())
-    internal::check_region_parameters(np, internal::mean_edge_length(tm, vpm), "compute_feature_graph");
+    internal::check_region_parameters(np, internal::mean_edge_length<Concurrency_tag>(tm, vpm), "compute_feature_graph");
   const std::vector<char> crease = internal::crease_flags_of(tm, vpm, np, "compute_feature_graph");
   const bool has_creases = std::find(crease.begin(), crease.end(), char(1)) != crease.end();
   internal::Flat_parts flat = has_creases ? internal::flat_parts_beside_creases(tm, vpm, fim, crease, np)
                                           : internal::flat_parts(tm, vpm, fim, np, internal::face_curvatures_of<internal::Face_k>(tm, np),
-                                                                 internal::Face_adjacency(tm, fim));
+                                                                 internal::Face_adjacency(tm, fim, Concurrency_tag()));
   const double tau = flat.tau;
   // growing keeps the labels of the initial faces: one bit tells them apart afterwards
   std::vector<bool> initial(flat.label.size());

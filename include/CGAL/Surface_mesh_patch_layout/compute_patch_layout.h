@@ -13,6 +13,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/layout_beside_creases.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/layout_builder.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/layout_context.h>
 #include <CGAL/Surface_mesh_patch_layout/smooth_feature_curves.h>
 
@@ -228,7 +229,8 @@ cut mesh.
     \cgalParamDefault{computed with `estimate_face_principal_curvatures()`}
   \cgalParamNEnd
   \cgalParamNBegin{concurrency_tag}
-    \cgalParamDescription{shoots the rays of the offset curves in parallel with TBB; the result is the same}
+    \cgalParamDescription{fits the rounded corners and shoots the rays of the offset curves in parallel with
+      TBB, and reads or computes the face curvatures in parallel; the result is the same}
     \cgalParamType{`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`}
     \cgalParamDefault{`CGAL::Sequential_tag`}
   \cgalParamNEnd
@@ -285,7 +287,9 @@ compute_patch_layout(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& 
       });
       std::vector<internal::Stored_frame> frames;
       internal::curvatures_beside_creases(cut, np, frames);
-      for(auto f : faces(tm)) put(fcm, f, internal::to_principal_curvatures<GT>(frames[get(fim, f)].frame()));
+      internal::parallel_for_each_in<internal::Concurrency_tag_of<NamedParameters>>(faces(tm), [&](const auto f) {
+        put(fcm, f, internal::to_principal_curvatures<GT>(frames[get(fim, f)].frame()));
+      });
     }
     else
       estimate_face_principal_curvatures(tm, fcm, np);

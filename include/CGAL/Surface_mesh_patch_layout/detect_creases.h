@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/straightest_geodesic.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
@@ -22,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <unordered_map>
 #include <string>
@@ -66,7 +68,8 @@ inline double angle_between(const Vec3& a, const Vec3& b)
 // The crease flags of the edges, by edge index (see detect_creases()). Besides the flags,
 // it keeps the face normals in float for one pass, then only the candidate edges (a few
 // per cent of the edges on a CAD part), so that the memory stays small beside the mesh.
-template <class TriangleMesh, class VertexPointMap, class VertexIndexMap, class FaceIndexMap, class EdgeIndexMap>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class VertexPointMap, class VertexIndexMap,
+          class FaceIndexMap, class EdgeIndexMap>
 std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, FaceIndexMap fim,
                                EdgeIndexMap eim, double sharpness_angle)
 {
@@ -82,9 +85,7 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
     const Vec3 p = point(source(h, tm));
     return normalized(cross(point(target(h, tm)) - p, point(target(next(h, tm), tm)) - p));
   };
-  double mean_edge = 0;
-  for(auto e : edges(tm)) mean_edge += distance(point(source(halfedge(e, tm), tm)), point(target(halfedge(e, tm), tm)));
-  mean_edge /= double((std::max<std::size_t>)(1, num_edges(tm)));
+  const double mean_edge = mean_edge_length<ConcurrencyTag>(tm, vpm);
 
   // The turn of every edge between its two faces, as a histogram (for the median) of the
   // chord 2 sin(turn / 2) = |n_f - n_g| of the two unit normals, which grows with the turn
@@ -106,28 +107,37 @@ std::vector<char> crease_flags(const TriangleMesh& tm, VertexPointMap vpm, Verte
   // face three times: computing its normal each time costs a fifth of the pipeline's
   // time per face on a large mesh stored in a mesher's order)
   std::vector<std::array<float, 3>> face_normal(num_faces(tm));
-  for(face_descriptor f : faces(tm))
-  {
+  parallel_for_each_in<ConcurrencyTag>(faces(tm), [&](const face_descriptor f) {
     const Vec3 n = normal(f);
     face_normal[get(fim, f)] = {float(n.x), float(n.y), float(n.z)};
-  }
+  });
   const double near_angle = 2 * std::sin(0.45 * angle); // the chord of 0.9 times the angle
-  std::size_t counted = 0;
-  for(auto e : edges(tm))
-  {
-    const halfedge_descriptor h = halfedge(e, tm);
+  // each edge's histogram bin (in parallel), then the histogram and the candidates in
+  // the order of the edges
+  const std::vector<edge_descriptor> all_edges(edges(tm).begin(), edges(tm).end());
+  constexpr std::uint16_t not_counted = 0xFFFF, near_bit = 0x8000; // bins < near_bit
+  std::vector<std::uint16_t> bin_of(all_edges.size());
+  parallel_for<ConcurrencyTag>(all_edges.size(), [&](std::size_t i) {
+    const halfedge_descriptor h = halfedge(all_edges[i], tm);
     const auto f = face(h, tm), g = face(opposite(h, tm), tm);
-    if(f == Graph_traits::null_face() || g == Graph_traits::null_face()) continue;
+    bin_of[i] = not_counted;
+    if(f == Graph_traits::null_face() || g == Graph_traits::null_face()) return;
     const auto &a = face_normal[get(fim, f)], &b = face_normal[get(fim, g)];
-    if((a[0] == 0 && a[1] == 0 && a[2] == 0) || (b[0] == 0 && b[1] == 0 && b[2] == 0)) continue;
+    if((a[0] == 0 && a[1] == 0 && a[2] == 0) || (b[0] == 0 && b[1] == 0 && b[2] == 0)) return;
     const double chord = std::sqrt(double(a[0] - b[0]) * (a[0] - b[0]) + double(a[1] - b[1]) * (a[1] - b[1]) + double(a[2] - b[2]) * (a[2] - b[2]));
-    ++histogram[(std::min)(bins, std::size_t(chord * 0.5 * bins))];
-    ++counted;
-    if(chord < near_angle) continue;
-    const double t = turn_of(e); // in double, as the tests below read it
-    if(t >= angle) candidates.push_back(Candidate{e, t});
-  }
+    bin_of[i] = std::uint16_t((std::min)(bins, std::size_t(chord * 0.5 * bins)) | (chord < near_angle ? 0 : near_bit));
+  });
   std::vector<std::array<float, 3>>().swap(face_normal);
+  std::size_t counted = 0;
+  for(std::size_t i = 0; i < all_edges.size(); ++i)
+  {
+    if(bin_of[i] == not_counted) continue;
+    ++histogram[bin_of[i] & ~near_bit];
+    ++counted;
+    if(!(bin_of[i] & near_bit)) continue;
+    const double t = turn_of(all_edges[i]); // in double, as the tests below read it
+    if(t >= angle) candidates.push_back(Candidate{all_edges[i], t});
+  }
   // The candidates: edges whose two faces turn by the angle or more, and by more than
   // noise makes them turn. On a CAD part most edges lie inside its faces, so that the
   // median turn is that of noise (zero on a clean mesh); where it reaches the angle, the
@@ -291,8 +301,8 @@ std::vector<char> crease_flags_of(const TriangleMesh& tm, VertexPointMap vpm, co
     if(!(angle > 0) || !(angle <= 180))
       throw Invalid_input(std::string(where) + ": sharpness_angle must be in (0, 180] degrees, not " + std::to_string(angle));
     if(angle >= 180) return crease;
-    return crease_flags(tm, vpm, CGAL::get_initialized_vertex_index_map(tm, np), CGAL::get_initialized_face_index_map(tm, np),
-                        eim, angle);
+    return crease_flags<Concurrency_tag_of<NamedParameters>>(tm, vpm, CGAL::get_initialized_vertex_index_map(tm, np),
+                                                             CGAL::get_initialized_face_index_map(tm, np), eim, angle);
   }
 }
 
@@ -360,6 +370,12 @@ are the creases themselves.
     \cgalParamDescription{indices of the vertices, faces and edges from 0}
     \cgalParamDefault{the internal maps, initialised if needed}
   \cgalParamNEnd
+  \cgalParamNBegin{concurrency_tag}
+    \cgalParamDescription{runs the passes over all faces and edges in parallel with TBB (the tests of the few
+      candidate edges stay sequential); the result is the same, bit for bit}
+    \cgalParamType{`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`}
+    \cgalParamDefault{`CGAL::Sequential_tag`}
+  \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \returns the number of creases
@@ -377,11 +393,12 @@ std::size_t detect_creases(const TriangleMesh& tm, EdgeIsCreaseMap edge_is_creas
   if(!(angle > 0) || !(angle < 180))
     throw Invalid_input("detect_creases: sharpness_angle must be in (0, 180) degrees, not " + std::to_string(angle));
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm));
-  internal::check_input_mesh(tm, vpm, "detect_creases");
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
+  internal::check_input_mesh<Concurrency_tag>(tm, vpm, "detect_creases");
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
-  const std::vector<char> crease = internal::crease_flags(tm, vpm, vim, fim, eim, angle);
+  const std::vector<char> crease = internal::crease_flags<Concurrency_tag>(tm, vpm, vim, fim, eim, angle);
   std::size_t count = 0;
   for(auto e : edges(tm))
   {

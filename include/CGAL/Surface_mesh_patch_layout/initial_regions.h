@@ -205,11 +205,12 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
+  typedef Concurrency_tag_of<NamedParameters> Concurrency_tag;
   Flat_parts fp;
   fp.curvature = std::move(curvature);
   fp.adjacency = std::move(adjacency);
-  fp.area = face_areas(tm, vpm, fim);
-  fp.mean_edge = mean_edge_length(tm, vpm);
+  fp.area = face_areas<Concurrency_tag>(tm, vpm, fim);
+  fp.mean_edge = mean_edge_length<Concurrency_tag>(tm, vpm);
   const Curvature_classes classes = face_curvature_classes(fp.curvature, fp.area, fp.mean_edge);
   fp.tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold), otsu_flatness_threshold(classes));
   // noise makes flat components of a few triangles on a noisy mesh only
@@ -228,11 +229,10 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
     const double band = clean ? wall_curvature_band : noisy_wall_curvature_band;
     const double cap = wall_curvature_cap(fp.curvature, fp.area, fp.tau, band);
     std::vector<Vec3f> normal = large_array<Vec3f>(fp.curvature.size()); // of the faces a wall can have
-    for(auto f : faces(tm))
-    {
+    parallel_for_each_in<Concurrency_tag>(faces(tm), [&](const auto f) {
       const double k = std::abs(fp.curvature[get(fim, f)].k_max);
       if(k >= fp.tau && k < cap) normal[get(fim, f)] = geometry.normal(f);
-    }
+    });
     walls = find_curved_walls(fp.curvature, fp.area, normal, fp.adjacency, fp.tau, band, cap, fp.mean_edge,
                               Partial_wall_test<TriangleMesh, VertexPointMap, FaceIndexMap>(tm, vpm, fim, fp.adjacency, fp.curvature));
   }

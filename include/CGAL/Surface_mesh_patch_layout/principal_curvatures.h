@@ -122,14 +122,15 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
 
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  check_input_mesh(tm, vpm, where);
+  check_input_mesh<Concurrency_tag>(tm, vpm, where);
   const bool adapt_to_noise = parameters::is_default_parameter<NamedParameters, internal_np::ball_radius_t>::value;
-  const double h = mean_edge_length(tm, vpm);
+  const double h = mean_edge_length<Concurrency_tag>(tm, vpm);
   const double radius = choose_parameter(get_parameter(np, internal_np::ball_radius), 2. * h); // default_curvature_ball_radius()
   check_range(where, "ball_radius", radius, 0, largest_ball_radius(h), false, "50 times the mean edge length");
 
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  Normal_cycle_diffusion<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>> diffusion(tm, vpm, vim);
+  Normal_cycle_diffusion<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(vim)>> diffusion(tm, vpm, vim,
+                                                                                                                   Concurrency_tag());
   auto steps_for = [&](double r) { return std::max<std::size_t>(1, std::size_t(std::lround((r / h) * (r / h)))); };
 
   if(!adapt_to_noise)
@@ -141,7 +142,7 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
 
   // How far apart the flat and the curved faces' |k_max| are after the steps done so far.
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const std::vector<float> face_area = face_areas(tm, vpm, fim);
+  const std::vector<float> face_area = face_areas<Concurrency_tag>(tm, vpm, fim);
   auto class_separation = [&]() {
     std::vector<float> face_k = large_array<float>(num_faces(tm));
     std::vector<std::array<float, 2>> vertex_k = large_array<std::array<float, 2>>(diffusion.size());
@@ -149,8 +150,7 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
       const Principal_frame frame = diffusion.frame(i);
       vertex_k[i] = {float(frame.k_max), float(frame.k_min)};
     });
-    for(auto f : faces(tm))
-    {
+    parallel_for_each_in<Concurrency_tag>(faces(tm), [&](const auto f) {
       const auto hf = halfedge(f, tm);
       double k1 = 0, k2 = 0;
       for(const auto v : {source(hf, tm), target(hf, tm), target(next(hf, tm), tm)})
@@ -159,7 +159,7 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
         k2 += vertex_k[diffusion.position(v)][1] / 3.;
       }
       face_k[get(fim, f)] = float(std::max(std::abs(k1), std::abs(k2)));
-    }
+    });
     return split_curvature_classes(face_k, face_area, h).separation();
   };
   // A clean mesh takes the finest kernel, one step (about an edge length): a plane strip
@@ -322,8 +322,9 @@ it costs `O(n)` passes over the edges, far less than gathering a ball per vertex
       used as it is.}
   \cgalParamNEnd
   \cgalParamNBegin{concurrency_tag}
-    \cgalParamDescription{runs the loops over vertices and edges in parallel with TBB; the
-      result is the same, bit for bit}
+    \cgalParamDescription{runs the loops over vertices, edges and faces in parallel with TBB
+      (`vcm` then receives the vertices from several threads: a map into a vector, or a
+      `Surface_mesh` property map, allows that); the result is the same, bit for bit}
     \cgalParamType{`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`}
     \cgalParamDefault{`CGAL::Sequential_tag`}
   \cgalParamNEnd
@@ -340,10 +341,13 @@ double estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvat
                                           const NamedParameters& np = parameters::default_values())
 {
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
   return internal::diffuse_vertex_curvatures(tm, np, "estimate_vertex_principal_curvatures",
                                              [&](const auto& diffusion) {
-    for(std::size_t i = 0; i < diffusion.size(); ++i)
+    internal::parallel_for<Concurrency_tag>(diffusion.size(), [&](std::size_t i) {
       put(vcm, diffusion.vertex(i), internal::to_principal_curvatures<GT>(diffusion.frame(i)));
+    });
   });
 }
 
@@ -365,7 +369,9 @@ averaged after flipping the vertex directions to agree in sign with the first ve
 \param tm the triangle mesh
 \param vcm the vertex curvatures, as filled by `estimate_vertex_principal_curvatures()`
 \param fcm the property map that receives the face curvatures
-\param np optional `vertex_point_map` and `geom_traits`, as for `estimate_vertex_principal_curvatures()`
+\param np optional `vertex_point_map`, `geom_traits` and `concurrency_tag`, as for
+       `estimate_vertex_principal_curvatures()` (in parallel, `fcm` receives the faces from
+       several threads)
 */
 template <class TriangleMesh, class VertexCurvatureMap, class FaceCurvatureMap,
           class NamedParameters = parameters::Default_named_parameters>
@@ -378,11 +384,12 @@ void average_principal_curvatures_per_face(const TriangleMesh& tm, VertexCurvatu
   using namespace internal;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
 
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
-  for(auto f : faces(tm))
-  {
+  parallel_for_each_in<Concurrency_tag>(faces(tm), [&](const auto f) {
     const halfedge_descriptor h = halfedge(f, tm);
     const auto v0 = source(h, tm), v1 = target(h, tm), v2 = target(next(h, tm), tm);
     const Vec3 p0 = Vec3::from(get(vpm, v0)), p1 = Vec3::from(get(vpm, v1)), p2 = Vec3::from(get(vpm, v2));
@@ -419,7 +426,7 @@ void average_principal_curvatures_per_face(const TriangleMesh& tm, VertexCurvatu
       std::swap(avg.d_max, avg.d_min);
     }
     put(fcm, f, to_principal_curvatures<GT>(avg));
-  }
+  });
 }
 
 namespace internal {
@@ -429,6 +436,8 @@ template <class TriangleMesh, class FaceCurvatureMap, class NamedParameters>
 double face_curvatures_across_all_edges(const TriangleMesh& tm, FaceCurvatureMap fcm, const NamedParameters& np)
 {
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                       CGAL::Sequential_tag>::type Concurrency_tag;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   // the vertex frames in float, read through a map that gives them as the kernel's type
   // (allocated once the diffusion steps are done: they need twice the measures)
@@ -436,7 +445,7 @@ double face_curvatures_across_all_edges(const TriangleMesh& tm, FaceCurvatureMap
   const double radius = internal::diffuse_vertex_curvatures(tm, np, "estimate_face_principal_curvatures",
                                                             [&](const auto& diffusion) {
     assign_large(frame, num_vertices(tm));
-    for(std::size_t i = 0; i < diffusion.size(); ++i) frame[get(vim, diffusion.vertex(i))] = diffusion.frame(i);
+    parallel_for<Concurrency_tag>(diffusion.size(), [&](std::size_t i) { frame[get(vim, diffusion.vertex(i))] = diffusion.frame(i); });
   });
   average_principal_curvatures_per_face(tm, internal::Stored_frame_map<GT, std::decay_t<decltype(vim)>>{&frame, vim},
                                         fcm, np);
@@ -495,7 +504,7 @@ double estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureM
     typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
     const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                                   get_const_property_map(CGAL::vertex_point, tm));
-    internal::check_input_mesh(tm, vpm, "estimate_face_principal_curvatures");
+    internal::check_input_mesh<internal::Concurrency_tag_of<NamedParameters>>(tm, vpm, "estimate_face_principal_curvatures");
     const auto fim = CGAL::get_initialized_face_index_map(tm, np);
     const auto creases = parameters::get_parameter(np, internal_np::edge_is_feature);
     const auto cut = internal::cut_along_creases(tm, vpm, fim, [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
@@ -503,7 +512,11 @@ double estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureM
     });
     std::vector<internal::Stored_frame> frames;
     const double radius = internal::curvatures_beside_creases(cut, np, frames);
-    for(auto f : faces(tm)) put(fcm, f, internal::to_principal_curvatures<GT>(frames[get(fim, f)].frame()));
+    typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                         CGAL::Sequential_tag>::type Concurrency_tag;
+    internal::parallel_for_each_in<Concurrency_tag>(faces(tm), [&](const auto f) {
+      put(fcm, f, internal::to_principal_curvatures<GT>(frames[get(fim, f)].frame()));
+    });
     return radius;
   }
   else

@@ -5,6 +5,7 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FACE_ADJACENCY_H
 
 #include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 
 #include <CGAL/boost/graph/iterator.h>
 
@@ -34,15 +35,14 @@ public:
   static constexpr Index none = std::numeric_limits<Index>::max();
 
   Face_adjacency() = default;
-  template <class TriangleMesh, class FaceIndexMap>
-  Face_adjacency(const TriangleMesh& tm, FaceIndexMap fim)
+  template <class TriangleMesh, class FaceIndexMap, class ConcurrencyTag = CGAL::Sequential_tag>
+  Face_adjacency(const TriangleMesh& tm, FaceIndexMap fim, ConcurrencyTag = ConcurrencyTag())
   {
     typedef boost::graph_traits<TriangleMesh> GT;
     if(num_faces(tm) >= std::size_t(none))
       throw std::length_error("Surface_mesh_patch_layout: more than 2^32 - 1 faces");
     assign_large(neighbors_, num_faces(tm));
-    for(auto f : faces(tm))
-    {
+    parallel_for_each_in<ConcurrencyTag>(faces(tm), [&](const auto f) {
       std::array<Index, 3>& n = neighbors_[get(fim, f)];
       int k = 0;
       for(auto h : halfedges_around_face(halfedge(f, tm), tm))
@@ -50,7 +50,7 @@ public:
         const auto g = face(opposite(h, tm), tm);
         n[k++] = g == GT::null_face() ? none : Index(get(fim, g));
       }
-    }
+    });
   }
 
   std::size_t size() const { return neighbors_.size(); }

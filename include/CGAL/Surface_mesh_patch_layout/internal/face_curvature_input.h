@@ -34,8 +34,9 @@ std::vector<Value> face_curvatures_of(const TriangleMesh& tm, const NamedParamet
   if constexpr(!is_default_parameter<NamedParameters, internal_np::face_curvature_map_t>::value)
   {
     const auto fcm = get_parameter(np, internal_np::face_curvature_map);
-    for(auto f : faces(tm))
+    parallel_for_each_in<Concurrency_tag_of<NamedParameters>>(faces(tm), [&](const auto f) {
       frames[get(fim, f)] = Stored_frame(to_principal_frame(get(fcm, f)));
+    });
   }
   else
   {

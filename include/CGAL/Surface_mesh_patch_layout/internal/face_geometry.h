@@ -5,6 +5,7 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_FACE_GEOMETRY_H
 
 #include <CGAL/Surface_mesh_patch_layout/internal/large_arrays.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
@@ -79,24 +80,24 @@ private:
 };
 
 // `value(a, b, c)` of the corners of every face, by face index.
-template <class T, class TriangleMesh, class VertexPointMap, class FaceIndexMap, class Value>
+template <class T, class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class VertexPointMap, class FaceIndexMap,
+          class Value>
 std::vector<T> per_face(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const Value& value)
 {
   std::vector<T> out = large_array<T>(num_faces(tm));
-  for(auto f : faces(tm))
-  {
+  parallel_for_each_in<ConcurrencyTag>(faces(tm), [&](const auto f) {
     const auto h = halfedge(f, tm);
     out[get(fim, f)] = value(Vec3::from(get(vpm, source(h, tm))), Vec3::from(get(vpm, target(h, tm))),
                              Vec3::from(get(vpm, target(next(h, tm), tm))));
-  }
+  });
   return out;
 }
 
 // The area and the centroid of every face, in float (per-face arrays of large meshes).
-template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class VertexPointMap, class FaceIndexMap>
 std::vector<float> face_areas(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim)
 {
-  return per_face<float>(tm, vpm, fim, [](const Vec3& a, const Vec3& b, const Vec3& c) {
+  return per_face<float, ConcurrencyTag>(tm, vpm, fim, [](const Vec3& a, const Vec3& b, const Vec3& c) {
     return float(0.5 * norm(cross(b - a, c - a)));
   });
 }

@@ -48,7 +48,7 @@ typename Context::Layout build_patch_layout(const Context& ctx, double support, 
   // refinement moves the corners before nearby ones are merged, so that two corners of
   // one face a short edge apart stay two; fillet ends need the merged corners.
   Offset_nodes<Layout> nodes = first_offset_nodes(ctx);
-  nodes = round_corners(ctx, std::move(nodes));
+  nodes = round_corners<ConcurrencyTag>(ctx, std::move(nodes));
   nodes.split = find_splits(ctx, nodes, split_angle);
   Refined_offset_nodes<Layout> refined = refine_corners(ctx, std::move(nodes));
   nodes = merge_coinciding_offset_nodes(ctx, std::move(refined.nodes));

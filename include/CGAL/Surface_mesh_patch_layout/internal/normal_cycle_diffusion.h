@@ -32,7 +32,7 @@ namespace internal {
 // (meshers store them in no useful order, and at 2M triangles every diffusion step would
 // otherwise miss the cache on almost every neighbour); the measures are kept in float (10
 // per vertex), the neighbour lists as 32-bit compressed rows; the starting measures are
-// added up in two passes over the faces.
+// gathered by each vertex from its faces and edges (in parallel with ConcurrencyTag).
 template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
 class Normal_cycle_diffusion
 {
@@ -45,12 +45,14 @@ class Normal_cycle_diffusion
   typedef std::array<float, 10> Measure;
 
 public:
-  Normal_cycle_diffusion(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim)
+  template <class ConcurrencyTag>
+  Normal_cycle_diffusion(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim, ConcurrencyTag)
     : tm_(tm), vpm_(vpm), vim_(vim)
   {
     if(num_halfedges(tm) >= std::size_t(std::numeric_limits<Index>::max()))
       throw std::length_error("estimate_vertex_principal_curvatures: more than 2^32 - 1 halfedges");
     number_in_breadth_first_order();
+    add_starting_measures<ConcurrencyTag>();
   }
 
   std::size_t size() const { return vertex_.size(); }
@@ -156,12 +158,9 @@ private:
     std::vector<Index>().swap(by_index);
     std::vector<Index>().swap(row);
     std::vector<vertex_descriptor>().swap(vertex_of);
-    assign_large(measure_, nv, Measure{});
-    add_starting_measures();
   }
 
   Vec3 point(vertex_descriptor v) const { return Vec3::from(get(vpm_, v)); }
-  Measure& measure_of(vertex_descriptor v) { return measure_[position_[get(vim_, v)]]; }
 
   // The dihedral angle between unit normals u1, u2 across unit direction u; on the flat
   // edges that most of a CAD part has, the arctangent's series instead of the call.
@@ -178,53 +177,54 @@ private:
 
   // The starting measure of each vertex: a third of the normal and area of each of its
   // faces, and half of the measure beta(e) |e| e e^T of each of its edges (beta: the
-  // signed dihedral angle, 0 on a border edge). The face normals are computed once and
-  // kept for the edges; each edge is taken from its face of smaller index.
+  // signed dihedral angle, 0 on a border edge). The face normals are computed once; each
+  // vertex then gathers from its faces and edges (each edge's measure is computed from
+  // its face of smaller index, so that both of its vertices get the same bits), and
+  // writes only its own measure.
+  template <class ConcurrencyTag>
   void add_starting_measures()
   {
     const auto fim = CGAL::get_initialized_face_index_map(tm_);
-    std::vector<Vec3> normal = large_array<Vec3>(num_faces(tm_)); // area-weighted (|n| = 2 area), by face index
-    for(face_descriptor f : faces(tm_))
-    {
+    struct Face_normal { Vec3 unit; double twice_area; };
+    std::vector<Face_normal> normal = large_array<Face_normal>(num_faces(tm_)); // by face index
+    parallel_for_each_in<ConcurrencyTag>(faces(tm_), [&](face_descriptor f) {
       const halfedge_descriptor h = halfedge(f, tm_);
       const Vec3 p = point(source(h, tm_));
       const Vec3 n = cross(point(target(h, tm_)) - p, point(target(next(h, tm_), tm_)) - p);
-      normal[get(fim, f)] = n;
-      const double third_area = norm(n) / 6.;
-      for(vertex_descriptor v : vertices_around_face(h, tm_))
+      const double length = norm(n);
+      normal[get(fim, f)] = {length > 0 ? n / length : Vec3(0, 0, 0), length};
+    });
+    assign_large(measure_, vertex_.size(), Measure{});
+    parallel_for<ConcurrencyTag>(vertex_.size(), [&](std::size_t i) {
+      const vertex_descriptor v = vertex_[i];
+      const Vec3 pv = point(v);
+      std::array<double, 10> sum{};
+      for(halfedge_descriptor h : halfedges_around_target(v, tm_)) // h: from the other vertex to v
       {
-        Measure& m = measure_of(v);
-        m[6] += float(n.x / 3.); m[7] += float(n.y / 3.); m[8] += float(n.z / 3.);
-        m[9] += float(third_area);
-      }
-    }
-    for(face_descriptor f : faces(tm_))
-    {
-      const std::size_t i = get(fim, f);
-      const Vec3& n1 = normal[i];
-      if(squared_norm(n1) == 0) continue;
-      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_))
-      {
-        const face_descriptor g = face(opposite(h, tm_), tm_);
-        if(g == Graph_traits::null_face() || std::size_t(get(fim, g)) < i) continue; // border, or taken from g
-        const Vec3& n2 = normal[get(fim, g)];
-        const vertex_descriptor a = source(h, tm_), b = target(h, tm_);
-        const Vec3 d = point(b) - point(a);
+        const face_descriptor f = face(h, tm_), g = face(opposite(h, tm_), tm_);
+        if(f == Graph_traits::null_face()) continue; // the border: no face, no turn
+        const std::size_t fi = get(fim, f);
+        const Face_normal& nf = normal[fi];
+        for(int c = 0; c < 3; ++c) sum[6 + c] += nf.unit[c] * (nf.twice_area / 3.);
+        sum[9] += nf.twice_area / 6.;
+        if(g == Graph_traits::null_face()) continue;
+        const std::size_t gi = get(fim, g);
+        const Face_normal& ng = normal[gi];
+        if(nf.twice_area == 0 || ng.twice_area == 0) continue;
+        // from the face of smaller index: the edge is then (other -> v) in f, (v -> other) in g
+        const bool from_f = fi <= gi;
+        const Vec3 po = point(source(h, tm_));
+        const Vec3 d = from_f ? pv - po : po - pv;
         const double len = norm(d);
-        if(len == 0 || squared_norm(n2) == 0) continue;
+        if(len == 0) continue;
         Sym3 half;
         const Vec3 u = d / len;
-        half.add_outer(u, 0.5 * signed_angle(normalized(n1), normalized(n2), u) * len);
-        add(measure_of(a), half);
-        add(measure_of(b), half);
+        half.add_outer(u, 0.5 * (from_f ? signed_angle(nf.unit, ng.unit, u) : signed_angle(ng.unit, nf.unit, u)) * len);
+        sum[0] += half.xx; sum[1] += half.xy; sum[2] += half.xz;
+        sum[3] += half.yy; sum[4] += half.yz; sum[5] += half.zz;
       }
-    }
-  }
-
-  static void add(Measure& m, const Sym3& t)
-  {
-    m[0] += float(t.xx); m[1] += float(t.xy); m[2] += float(t.xz);
-    m[3] += float(t.yy); m[4] += float(t.yz); m[5] += float(t.zz);
+      for(int c = 0; c < 10; ++c) measure_[i][c] = float(sum[c]);
+    });
   }
 
   const TriangleMesh& tm_;

@@ -5,10 +5,13 @@
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_PARALLEL_FOR_H
 
 #include <CGAL/tags.h>
+#include <CGAL/Named_function_parameters.h>
 #include <CGAL/assertions.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <type_traits>
+#include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -18,6 +21,11 @@
 namespace CGAL {
 namespace Surface_mesh_patch_layout {
 namespace internal {
+
+// The `concurrency_tag` of named parameters, `CGAL::Sequential_tag` if none is given.
+template <class NamedParameters>
+using Concurrency_tag_of = typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
+                                                                        CGAL::Sequential_tag>::type;
 
 // Calls `body(i)` for every i in [0, n), in parallel with TBB when `ConcurrencyTag`
 // is `CGAL::Parallel_tag` (what `CGAL::Parallel_if_available_tag` is where TBB is
@@ -46,6 +54,39 @@ void parallel_for(std::size_t n, const Body& body)
 #endif
   for(std::size_t i = 0; i < n; ++i)
     body(i);
+}
+
+// Calls `body(x)` for every element x of `range` (the faces, vertices or edges of a
+// mesh), as parallel_for() does for indices. The parallel mode first lists the elements
+// (a FaceListGraph's ranges need not be random access); the bodies must be independent.
+template <class ConcurrencyTag, class Range, class Body>
+void parallel_for_each_in(const Range& range, const Body& body)
+{
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  {
+    const std::vector<std::decay_t<decltype(*range.begin())>> all(range.begin(), range.end());
+    parallel_for<ConcurrencyTag>(all.size(), [&](std::size_t i) { body(all[i]); });
+  }
+  else
+    for(const auto x : range) body(x);
+}
+
+// The sum of `term(i)` for i in [0, n), added up in chunks of fixed size whose sums are
+// then added in order: the same bits in the sequential and the parallel mode, whatever
+// the number of threads.
+template <class ConcurrencyTag, class Term>
+double deterministic_sum(std::size_t n, const Term& term)
+{
+  constexpr std::size_t chunk = 4096;
+  std::vector<double> partial((n + chunk - 1) / chunk, 0.);
+  parallel_for<ConcurrencyTag>(partial.size(), [&](std::size_t c) {
+    double s = 0;
+    for(std::size_t i = c * chunk, end = std::min(n, i + chunk); i < end; ++i) s += term(i);
+    partial[c] = s;
+  });
+  double sum = 0;
+  for(double s : partial) sum += s;
+  return sum;
 }
 
 } // namespace internal

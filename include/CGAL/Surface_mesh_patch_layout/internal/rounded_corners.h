@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/corner_arc.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/feature_polyline.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/offset_nodes.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/tangency_lines.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -115,24 +117,37 @@ bool fit_rounded_corner(const Context& ctx, const Offset_nodes<typename Context:
 // above). At a convex corner only a large arc counts: a small one is the blur of a sharp
 // corner (a sphere blend touches the face in one point). Between two fillets that end
 // side by side on the border there is no node blend to round.
-template <class Context>
+template <class ConcurrencyTag, class Context>
 Offset_nodes<typename Context::Layout> round_corners(const Context& ctx, Offset_nodes<typename Context::Layout> in)
 {
   typedef Offset_nodes<typename Context::Layout> Nodes;
+  typedef Rounded_corner<typename Context::Face_location> Corner;
   std::vector<Node_region> keys;
   for(const auto& entry : in.of_corner) keys.push_back(entry.first);
-  for(const Node_region& key : keys)
-  {
-    const std::size_t n = key.first, r = key.second;
+  // the fits, independent of each other (in parallel with ConcurrencyTag: they read the
+  // context and the first offset nodes only), then the arcs added in the order of the keys
+  std::vector<std::optional<Corner>> fitted(keys.size());
+  parallel_for<ConcurrencyTag>(keys.size(), [&](std::size_t k) {
+    const std::size_t n = keys[k].first, r = keys[k].second;
     const auto bounding = ctx.bounding_edges(n, r);
-    if(bounding.size() != 2 || bounding[0].first == bounding[1].first || ctx.between_fillets_ending_on_border(n, r)) continue;
+    if(bounding.size() != 2 || bounding[0].first == bounding[1].first || ctx.between_fillets_ending_on_border(n, r)) return;
     const std::size_t e1 = bounding[0].first, s1 = bounding[0].second, e2 = bounding[1].first, s2 = bounding[1].second;
     const double angle = interior_angle(ctx, in, n, r, e1, e2);
     const bool reflex = angle > reflex_angle;
-    if(!reflex && angle > convex_angle) continue;
-    Rounded_corner<typename Context::Face_location> corner;
-    if(!fit_rounded_corner(ctx, in, n, r, e1, s1, e2, s2, corner)) continue;
-    if(!reflex && corner.radius < (std::max)(3 * ctx.mean_edge(), 1 / (std::max)(ctx.kappa(e1), ctx.kappa(e2)))) continue;
+    if(!reflex && angle > convex_angle) return;
+    Corner corner;
+    if(!fit_rounded_corner(ctx, in, n, r, e1, s1, e2, s2, corner)) return;
+    if(!reflex && corner.radius < (std::max)(3 * ctx.mean_edge(), 1 / (std::max)(ctx.kappa(e1), ctx.kappa(e2)))) return;
+    fitted[k] = std::move(corner);
+  });
+  for(std::size_t k = 0; k < keys.size(); ++k)
+  {
+    if(!fitted[k]) continue;
+    const Node_region& key = keys[k];
+    const std::size_t n = key.first, r = key.second;
+    const auto bounding = ctx.bounding_edges(n, r);
+    const std::size_t e1 = bounding[0].first, e2 = bounding[1].first;
+    const Corner& corner = *fitted[k];
     auto make_node = [&](std::size_t e, const Vec3& p, typename Context::face_descriptor near) {
       typename Nodes::Offset_node o;
       o.node = n;
