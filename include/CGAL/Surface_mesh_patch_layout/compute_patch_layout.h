@@ -81,8 +81,7 @@ Patch_layout<TriangleMesh, FT> compute_patch_layout_impl(const TriangleMesh& tm,
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
   if(feature_curves.size() != graph.edges.size())
     throw Invalid_input("compute_patch_layout: one feature curve per edge of the graph is needed");
   const double support = choose_parameter(get_parameter(np, internal_np::convolution_support), 0.5);

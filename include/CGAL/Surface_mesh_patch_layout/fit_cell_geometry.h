@@ -149,8 +149,7 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
   typedef typename Graph_traits::face_descriptor face_descriptor;
 
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
   const char* where = "fit_cell_geometry";
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm));
   // the cut of split_along_patch_layout() may leave faces of zero area: they weigh nothing

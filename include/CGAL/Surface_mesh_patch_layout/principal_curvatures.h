@@ -117,8 +117,7 @@ double diffuse_vertex_curvatures(const TriangleMesh& tm, const NamedParameters& 
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
 
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
@@ -341,8 +340,7 @@ double estimate_vertex_principal_curvatures(const TriangleMesh& tm, VertexCurvat
                                           const NamedParameters& np = parameters::default_values())
 {
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
   return internal::diffuse_vertex_curvatures(tm, np, "estimate_vertex_principal_curvatures",
                                              [&](const auto& diffusion) {
     internal::parallel_for<Concurrency_tag>(diffusion.size(), [&](std::size_t i) {
@@ -384,8 +382,7 @@ void average_principal_curvatures_per_face(const TriangleMesh& tm, VertexCurvatu
   using namespace internal;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
 
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
@@ -436,8 +433,7 @@ template <class TriangleMesh, class FaceCurvatureMap, class NamedParameters>
 double face_curvatures_across_all_edges(const TriangleMesh& tm, FaceCurvatureMap fcm, const NamedParameters& np)
 {
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   // the vertex frames in float, read through a map that gives them as the kernel's type
   // (allocated once the diffusion steps are done: they need twice the measures)
@@ -458,8 +454,7 @@ double face_curvatures_across_all_edges(const TriangleMesh& tm, FaceCurvatureMap
 template <class TriangleMesh, class NamedParameters>
 double curvatures_beside_creases(const Crease_cut<TriangleMesh>& cut, const NamedParameters& np, std::vector<Stored_frame>& frames)
 {
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
   assign_large(frames, num_faces(cut.mesh), Stored_frame());
   const auto fim = get(boost::face_index, cut.mesh);
   const Stored_frame_map<typename Crease_cut<TriangleMesh>::Kernel, decltype(fim)> map{&frames, fim};
@@ -502,9 +497,10 @@ double estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureM
   if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::edge_is_feature_t>::value)
   {
     typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+    typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
     const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                                   get_const_property_map(CGAL::vertex_point, tm));
-    internal::check_input_mesh<internal::Concurrency_tag_of<NamedParameters>>(tm, vpm, "estimate_face_principal_curvatures");
+    internal::check_input_mesh<Concurrency_tag>(tm, vpm, "estimate_face_principal_curvatures");
     const auto fim = CGAL::get_initialized_face_index_map(tm, np);
     const auto creases = parameters::get_parameter(np, internal_np::edge_is_feature);
     const auto cut = internal::cut_along_creases(tm, vpm, fim, [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
@@ -512,8 +508,6 @@ double estimate_face_principal_curvatures(const TriangleMesh& tm, FaceCurvatureM
     });
     std::vector<internal::Stored_frame> frames;
     const double radius = internal::curvatures_beside_creases(cut, np, frames);
-    typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                         CGAL::Sequential_tag>::type Concurrency_tag;
     internal::parallel_for_each_in<Concurrency_tag>(faces(tm), [&](const auto f) {
       put(fcm, f, internal::to_principal_curvatures<GT>(frames[get(fim, f)].frame()));
     });

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_patch_layout/exceptions.h>
 #include <CGAL/Surface_mesh_patch_layout/Feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_curvature_input.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/parallel_for.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_direction_field.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/surface_projection.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
@@ -405,8 +406,7 @@ smooth_feature_curves_impl(const TriangleMesh& tm, const Feature_graph<TriangleM
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
   typedef typename GT::FT FT;
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::concurrency_tag_t, NamedParameters,
-                                                       CGAL::Sequential_tag>::type Concurrency_tag;
+  typedef internal::Concurrency_tag_of<NamedParameters> Concurrency_tag;
 
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));

@@ -123,12 +123,13 @@ void check_input_mesh(const TriangleMesh& tm, VertexPointMap vpm, const char* wh
 template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class VertexPointMap>
 double mean_edge_length(const TriangleMesh& tm, VertexPointMap vpm)
 {
-  const std::vector<typename boost::graph_traits<TriangleMesh>::edge_descriptor> all(edges(tm).begin(), edges(tm).end());
-  if(all.empty()) return 0.;
-  return deterministic_sum<ConcurrencyTag>(all.size(), [&](std::size_t i) {
-    const auto h = halfedge(all[i], tm);
+  // the edges iterated (num_edges() also counts removed ones)
+  const std::size_t n = std::size_t(std::distance(edges(tm).begin(), edges(tm).end()));
+  if(n == 0) return 0.;
+  return deterministic_sum<ConcurrencyTag>(edges(tm), [&](const auto e) {
+    const auto h = halfedge(e, tm);
     return distance(Vec3::from(get(vpm, source(h, tm))), Vec3::from(get(vpm, target(h, tm))));
-  }) / double(all.size());
+  }) / double(n);
 }
 
 } // namespace internal

@@ -71,22 +71,35 @@ void parallel_for_each_in(const Range& range, const Body& body)
     for(const auto x : range) body(x);
 }
 
-// The sum of `term(i)` for i in [0, n), added up in chunks of fixed size whose sums are
-// then added in order: the same bits in the sequential and the parallel mode, whatever
-// the number of threads.
-template <class ConcurrencyTag, class Term>
-double deterministic_sum(std::size_t n, const Term& term)
+// The sum of `term(x)` over the elements x of `range`, added up in chunks of fixed size
+// whose sums are then added in order: the same bits in the sequential and the parallel
+// mode, whatever the number of threads. The sequential mode walks the range as it is;
+// the parallel mode first lists it.
+template <class ConcurrencyTag, class Range, class Term>
+double deterministic_sum(const Range& range, const Term& term)
 {
   constexpr std::size_t chunk = 4096;
-  std::vector<double> partial((n + chunk - 1) / chunk, 0.);
-  parallel_for<ConcurrencyTag>(partial.size(), [&](std::size_t c) {
-    double s = 0;
-    for(std::size_t i = c * chunk, end = std::min(n, i + chunk); i < end; ++i) s += term(i);
-    partial[c] = s;
-  });
   double sum = 0;
-  for(double s : partial) sum += s;
-  return sum;
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  {
+    const std::vector<std::decay_t<decltype(*range.begin())>> all(range.begin(), range.end());
+    std::vector<double> partial((all.size() + chunk - 1) / chunk, 0.);
+    parallel_for<ConcurrencyTag>(partial.size(), [&](std::size_t c) {
+      double s = 0;
+      for(std::size_t i = c * chunk, end = std::min(all.size(), i + chunk); i < end; ++i) s += term(all[i]);
+      partial[c] = s;
+    });
+    for(double s : partial) sum += s;
+    return sum;
+  }
+  double s = 0;
+  std::size_t in_chunk = 0;
+  for(const auto x : range)
+  {
+    s += term(x);
+    if(++in_chunk == chunk) { sum += s; s = 0; in_chunk = 0; }
+  }
+  return in_chunk > 0 ? sum + s : sum;
 }
 
 } // namespace internal
