@@ -98,6 +98,27 @@ def rounded_rectangle_plate(a, b, R, t, r):
     cadgen.fillet(v, cadgen.curves_where(v, cadgen.at_z(t)), r)
 
 
+def graded_pad_plate(r):
+    """A plate with a low rectangular pad whose top outline and upright edges are filleted
+    with a radius well below the mesh size; every other edge sharp. Meshed with the size
+    following the curvature (see GRADED), the mesh is fine on the fillets and near them and
+    coarse on the plate: the pad's walls, between a crease and a fillet, are a few faces
+    high, smaller than those of the plate."""
+    occ = gmsh.model.occ
+    plate = occ.addBox(0, 0, 0, 5, 3, 0.6)
+    pad = occ.addBox(1.5, 0.8, 0.6, 1.6, 1.2, 0.15)
+    out, _ = occ.fuse([(3, plate)], [(3, pad)])
+    occ.synchronize()
+    v = out[0][1]
+    inside = lambda P: np.all((P[:, 0] > 1.5 - EPS) & (P[:, 0] < 3.1 + EPS) & (P[:, 1] > 0.8 - EPS) & (P[:, 1] < 2.0 + EPS))
+    top = cadgen.all_of(cadgen.at_z(0.75), inside)
+    upright = cadgen.all_of(cadgen.vertical, inside, lambda P: np.all(P[:, 2] > 0.6 - EPS))
+    cadgen.fillet(v, cadgen.curves_where(v, lambda P: top(P) or upright(P)), r)
+
+
+# the mesh size from the curvature: 16 elements per turn, down to any size
+GRADED = {"Mesh.MeshSizeFromCurvature": 16, "Mesh.MeshSizeMin": 0, "Mesh.MeshSizeExtendFromBoundary": 0}
+
 PARTS = [
     ("l_bracket_inner", lambda: l_bracket_inner(0.3), 0.05, 0.3, {}),
     ("l_bracket_inner_noisy", lambda: l_bracket_inner(0.3), 0.05, 0.3, {"variant": "noisy", "noise": 0.05 * 0.05}),
@@ -115,6 +136,7 @@ PARTS = [
      {"variant": "noisy", "noise": 0.05 * 0.05}),
     ("rounded_rectangle_plate_coarse", lambda: rounded_rectangle_plate(5, 3, 1.0, 0.8, 0.2), 0.1, 0.2, {"variant": "coarse"}),
     ("small_rounded_rectangle_plate", lambda: rounded_rectangle_plate(3, 2, 0.6, 0.5, 0.12), 0.04, 0.12, {}),
+    ("graded_pad_plate", lambda: graded_pad_plate(0.04), 0.3, 0.04, {"variant": "graded", "mesh_options": GRADED}),
 ]
 
 if __name__ == "__main__":

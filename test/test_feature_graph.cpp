@@ -397,6 +397,99 @@ std::vector<std::size_t> regions_of(const Strip& s, double tau, double t)
 
 } // namespace
 
+// A plane meshed as a grid of unit cells, but for a block of `columns` x `rows` cells 0.1
+// wide (the columns and rows through it are as fine across): its faces are flat, and so
+// are the two coarse columns at the left end; every other face is curved (k_max = 1). The
+// block is a flat component of far less area than four squared mean edge lengths.
+struct Graded_grid
+{
+  Mesh mesh;
+  std::vector<Curvatures> curv;
+  std::vector<bool> in_block, in_left; // of each face
+};
+
+Graded_grid graded_grid(std::size_t columns, std::size_t rows)
+{
+  auto spacing = [](std::size_t fine) {
+    std::vector<double> c = {0, 1, 2, 3};
+    for(std::size_t k = 1; k <= fine; ++k) c.push_back(3 + 0.1 * double(k));
+    for(int k = 1; k <= 3; ++k) c.push_back(c.back() + 1);
+    return c;
+  };
+  const std::vector<double> x = spacing(columns), y = spacing(rows);
+  Graded_grid g;
+  CGAL::make_grid(x.size() - 1, y.size() - 1, g.mesh, [&](std::size_t i, std::size_t j) { return K::Point_3(x[i], y[j], 0); },
+                  true);
+  const double block_x = 3 + 0.1 * double(columns), block_y = 3 + 0.1 * double(rows);
+  for(face_descriptor f : g.mesh.faces())
+  {
+    K::Vector_3 c(0, 0, 0);
+    for(vertex_descriptor v : vertices_around_face(g.mesh.halfedge(f), g.mesh)) c = c + (g.mesh.point(v) - CGAL::ORIGIN) / 3;
+    const bool block = c.x() > 3 && c.x() < block_x && c.y() > 3 && c.y() < block_y, left = c.x() < 2;
+    g.in_block.push_back(block);
+    g.in_left.push_back(left);
+    Curvatures k;
+    k.k_max = block || left ? 0 : 1;
+    k.k_min = 0;
+    k.d_max = K::Vector_3(1, 0, 0);
+    k.d_min = K::Vector_3(0, 1, 0);
+    g.curv.push_back(k);
+  }
+  return g;
+}
+
+template <class NamedParameters>
+std::vector<std::size_t> initial_regions_of(const Graded_grid& g, const NamedParameters& np, std::size_t& count)
+{
+  std::vector<std::size_t> region(g.mesh.number_of_faces());
+  auto fcm = boost::make_iterator_property_map(g.curv.begin(), get(boost::face_index, g.mesh));
+  count = PL::detect_initial_regions(g.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, g.mesh)),
+                                     np.face_curvature_map(fcm).flatness_threshold(0.5));
+  return region;
+}
+
+TEST(InitialRegions, FlatComponentOfSmallFacesIsKeptByItsFaceCount)
+{
+  // a mesh graded towards a small feature: the block of 5 x 3 fine cells (30 triangles,
+  // area 0.15) is far below 4 h^2 but has more than 10 faces
+  const Graded_grid g = graded_grid(5, 3);
+  const double h = PL::internal::mean_edge_length(g.mesh, get(CGAL::vertex_point, g.mesh));
+  ASSERT_LT(0.15, 0.1 * 4 * h * h) << "the premise: the block is far smaller than the default area";
+  std::size_t count = 0;
+  const std::vector<std::size_t> r = initial_regions_of(g, CGAL::parameters::default_values(), count);
+  EXPECT_EQ(count, 2u);
+  std::set<std::size_t> block, left;
+  for(std::size_t i = 0; i < r.size(); ++i)
+  {
+    if(g.in_block[i]) block.insert(r[i]);
+    if(g.in_left[i]) left.insert(r[i]);
+    if(!g.in_block[i] && !g.in_left[i]) { EXPECT_EQ(r[i], PL::no_region); }
+  }
+  ASSERT_EQ(block.size(), 1u);
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_NE(*block.begin(), PL::no_region);
+  EXPECT_NE(*block.begin(), *left.begin());
+  // a minimum_region_area given is an area only: the block is below it
+  const std::vector<std::size_t> given = initial_regions_of(g, CGAL::parameters::minimum_region_area(4 * h * h), count);
+  EXPECT_EQ(count, 1u);
+  for(std::size_t i = 0; i < given.size(); ++i)
+    if(g.in_block[i]) { EXPECT_EQ(given[i], PL::no_region); }
+}
+
+TEST(InitialRegions, FlatComponentOfFewSmallFacesIsNoise)
+{
+  // 2 x 2 fine cells: 8 triangles, fewer than 10, and of little area
+  const Graded_grid g = graded_grid(2, 2);
+  std::size_t count = 0;
+  const std::vector<std::size_t> r = initial_regions_of(g, CGAL::parameters::default_values(), count);
+  EXPECT_EQ(count, 1u);
+  for(std::size_t i = 0; i < r.size(); ++i)
+  {
+    if(g.in_block[i]) { EXPECT_EQ(r[i], PL::no_region); }
+    if(g.in_left[i]) { EXPECT_EQ(r[i], 0u); }
+  }
+}
+
 TEST(RegionGrowing, StableStageSplitsAtTheRidgeOfKmax)
 {
   // flat | stable faces whose |k_max| peaks at column 7 | flat: the two regions meet there

@@ -432,6 +432,46 @@ TEST(UnusualInput, PlaneStripsTwoEdgesWideAreFacePatches)
   expect_planes_matched(p, l);
 }
 
+// Every B-rep face of `p` (class 0) has exactly one initial region, and every initial
+// region lies on one B-rep surface.
+void expect_one_initial_region_per_face(const cad::Part& p)
+{
+  const Result r = cad::feature_graph_of(p.mesh);
+  std::map<std::size_t, std::set<int>> surfaces_of_region;
+  std::map<int, std::set<std::size_t>> regions_of_face;
+  for(std::size_t k = 0; k < r.graph.regions.size(); ++k)
+    for(face_descriptor f : r.graph.regions[k].initial_faces)
+    {
+      surfaces_of_region[k].insert(p.surface[f]);
+      if(p.brep_class[f] == cad::PLANE) regions_of_face[p.surface[f]].insert(k);
+    }
+  for(const auto& s : surfaces_of_region) EXPECT_EQ(s.second.size(), 1u) << "initial region " << s.first << " spans B-rep surfaces";
+  EXPECT_EQ(regions_of_face.size(), p.count(cad::PLANE));
+  for(const auto& face : regions_of_face) EXPECT_EQ(face.second.size(), 1u) << "B-rep face " << face.first;
+}
+
+TEST(UnusualInput, PlaneBetweenACreaseAndAFilletIsAnInitialRegion)
+{
+  // stepped_shaft_coarse (cadgen's set dev2, at 1.7 edges per fillet radius): the step
+  // face at x = 4 (B-rep surface 8) is an annulus between a crease (its rim) and a
+  // fillet, a few edges wide: no face of it has a blurred curvature below tau. Its faces
+  // that lie in the plane with their neighbours across the edges that are no crease make
+  // its initial region; so every face of the part (planes, cylinders, a cone) has one.
+  expect_one_initial_region_per_face(cad::load("stepped_shaft_coarse"));
+}
+
+TEST(UnusualInput, WallsOfAPadOnAGradedMeshAreInitialRegions)
+{
+  // graded_pad_plate: a pad's walls run from a crease at the plate up to a fillet of a
+  // fifth of the mean edge length, and the mesh is fine along the fillet, coarse below:
+  // each wall is about one face high. A few of its faces are flat, not joined across
+  // edges and far below the default area; the others lie in the wall's plane with their
+  // neighbours. Together, joined across corners, they are the wall's initial region.
+  const cad::Part p = cad::load("graded_pad_plate");
+  ASSERT_EQ(p.count(cad::PLANE), 11u);
+  expect_one_initial_region_per_face(p);
+}
+
 TEST(UnusualInput, SharpEdgesWithoutFillets)
 {
   const cad::Part p = cad::load("small_sharp_box");

@@ -187,7 +187,8 @@ fillets on either side then meet along a seam with no node patch between them.
   \cgalParamNBegin{minimum_region_area}
     \cgalParamDescription{flat components of smaller area are noise and seed no region}
     \cgalParamType{`double`, at least 0}
-    \cgalParamDefault{4 h^2 (about 10 triangles) on a clean mesh, 25 h^2 (about 60) on a noisy one (see `detect_initial_regions()`)}
+    \cgalParamDefault{4 h^2 (about 10 triangles) on a clean mesh, 25 h^2 (about 60) on a noisy one, or at least 10 (58)
+      faces whatever their area (see `detect_initial_regions()`)}
   \cgalParamNEnd
   \cgalParamNBegin{concurrency_tag}
     \cgalParamDescription{runs the passes over the faces (the input checks, the face areas, neighbours and

@@ -71,14 +71,16 @@ struct Exactly_flat
 };
 
 // Labels the connected components of the flat faces (|k_max| < tau, adjacent across
-// edges); components of area below `min_area` are noise and get `no_region`. Then, if
-// given, the components of the exactly flat faces (joined across edges and corners)
-// that touch no flat face: planes too narrow for any face to have a blurred curvature
-// below tau (a strip two edges wide between two fillets). Last, if given, the components
-// of the faces on curved walls (see curved_walls.h).
+// edges); components of area below `min_area` and of fewer than `min_faces` faces are
+// noise and get `no_region`. Then, if given, the components of the exactly flat faces
+// (joined across edges and corners) with the flat faces left without a region that they
+// reach, that touch no flat face with one: planes too narrow for any face to have a
+// blurred curvature below tau (a strip two edges wide between two fillets, or between a
+// crease and a fillet, where a few faces may be flat but too few to count alone). Last,
+// if given, the components of the faces on curved walls (see curved_walls.h).
 inline std::size_t label_flat_components(const Face_adjacency& adjacency, const std::vector<Face_k>& curv,
                                          const std::vector<float>& area, double tau, double min_area,
-                                         std::vector<std::size_t>& label, const Exactly_flat& exact = {},
+                                         std::size_t min_faces, std::vector<std::size_t>& label, const Exactly_flat& exact = {},
                                          const std::vector<char>& wall = {})
 {
   assign_large(label, adjacency.size(), no_region);
@@ -86,20 +88,27 @@ inline std::size_t label_flat_components(const Face_adjacency& adjacency, const 
   std::vector<std::size_t> component, stack;
   auto flat = [&](std::size_t i) { return std::abs(curv[i].k_max) < tau; };
   std::size_t count = 0;
-  // pass 0: the flat faces; 1: the exactly flat ones that touch none; 2: the curved walls
+  // pass 0: the flat faces; 1: the exactly flat ones that touch no flat component of pass
+  // 0, with the flat faces of those pass 0 left out (too small alone); 2: the curved walls
   for(int pass = 0; pass < 3; ++pass)
+  {
+    if(pass == 1 && !exact.empty())
+      for(std::size_t i = 0; i < adjacency.size(); ++i)
+        if(flat(i) && label[i] == no_region) visited[i] = 0;
     for(std::size_t seed = 0; seed < adjacency.size(); ++seed)
     {
       if((pass == 1 && exact.empty()) || (pass == 2 && wall.empty())) break;
-      const auto member = [&](std::size_t i) { return pass == 0 ? flat(i) : pass == 1 ? bool(exact.face[i]) : bool(wall[i]); };
-      if(visited[seed] || !member(seed)) continue;
+      const auto member = [&](std::size_t i) {
+        return pass == 0 ? flat(i) : pass == 1 ? exact.face[i] || (flat(i) && label[i] == no_region) : bool(wall[i]);
+      };
+      if(visited[seed] || !member(seed) || (pass == 1 && !exact.face[seed])) continue;
       component.clear();
       stack.assign(1, seed);
       visited[seed] = 1;
       double component_area = 0;
       bool touches_flat = false;
       auto reach = [&](std::size_t j) {
-        touches_flat = touches_flat || (pass == 1 && flat(j));
+        touches_flat = touches_flat || (pass == 1 && flat(j) && label[j] != no_region);
         if(!visited[j] && member(j)) { visited[j] = 1; stack.push_back(j); }
       };
       while(!stack.empty())
@@ -114,20 +123,22 @@ inline std::size_t label_flat_components(const Face_adjacency& adjacency, const 
               l != exact.links.end() && l->first == i; ++l)
             reach(l->second);
       }
-      if(component_area < min_area || touches_flat) continue;
+      if((component_area < min_area && component.size() < min_faces) || touches_flat) continue;
       for(std::size_t i : component) label[i] = count;
       ++count;
     }
+  }
   return count;
 }
 
 constexpr double exactly_flat_angle = 1e-4; // radians (0.006 degrees): planar to rounding
 
-// The exactly flat faces of Exactly_flat: the faces that lie in a plane with their three
-// neighbours (normals within exactly_flat_angle) but whose curvature is not below tau. A
-// plane strip two edges wide between two fillets has no face whose blurred curvature is
-// below tau, and its exactly flat faces touch one another only at their corners. On a
-// noisy mesh no face is exactly flat.
+// The exactly flat faces of Exactly_flat: the faces that lie in a plane with their
+// neighbours across the edges that are no crease (normals within exactly_flat_angle) but
+// whose curvature is not below tau. A plane strip two edges wide between two fillets, or
+// between a crease and a fillet, has no face whose blurred curvature is below tau, and
+// its exactly flat faces touch one another only at their corners. On a noisy mesh no
+// face is exactly flat.
 template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
 Exactly_flat exactly_flat_faces(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap fim, const Face_adjacency& adjacency,
                                 const std::vector<Face_k>& curv, double tau)
@@ -153,13 +164,24 @@ Exactly_flat exactly_flat_faces(const TriangleMesh& tm, VertexPointMap vpm, Face
   Exactly_flat out;
   out.face.assign(adjacency.size(), 0);
   bool any = false;
-  for(std::size_t i = 0; i < adjacency.size(); ++i)
+  for(auto f : faces(tm))
   {
+    const std::size_t i = get(fim, f);
     if(std::abs(curv[i].k_max) < tau) continue;
-    bool all = true;
-    for(const Face_adjacency::Index j : adjacency[i]) all = all && j != Face_adjacency::none && coplanar(i, j);
-    out.face[i] = all;
-    any = any || all;
+    // a side on a crease has no neighbour in `adjacency`: the face lies in the plane of
+    // those it has (one at least); a face on the border of the mesh is not exactly flat,
+    // as what the part does beyond the border is unknown
+    bool on_border = false;
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm)) on_border = on_border || is_border(opposite(h, tm), tm);
+    bool all = !on_border, any_neighbour = false;
+    for(const Face_adjacency::Index j : adjacency[i])
+      if(j != Face_adjacency::none)
+      {
+        all = all && coplanar(i, j);
+        any_neighbour = true;
+      }
+    out.face[i] = all && any_neighbour;
+    any = any || out.face[i];
   }
   if(!any) { out.face.clear(); return out; }
   // the faces around the corners of each exactly flat face (a few along the tangency
@@ -189,6 +211,7 @@ struct Flat_parts
   std::vector<Face_k> curvature;
   std::vector<float> area;
   double mean_edge = 0, tau = 0, min_area = 0;
+  std::size_t min_faces = 0; // a component of at least these many faces is kept whatever its area
   std::vector<std::size_t> label;
   std::size_t count = 0;
   std::size_t curved_walls = 0; // initial regions that are curved walls (see curved_walls.h)
@@ -215,8 +238,17 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
   fp.tau = choose_parameter(get_parameter(np, internal_np::flatness_threshold), otsu_flatness_threshold(classes));
   // noise makes flat components of a few triangles on a noisy mesh only
   const bool clean_mesh = classes.separation() >= clean_mesh_separation;
+  const double min_area_in_edges = clean_mesh ? 4 : 25; // squared mean edge lengths
   fp.min_area = choose_parameter(get_parameter(np, internal_np::minimum_region_area),
-                                 (clean_mesh ? 4 : 25) * fp.mean_edge * fp.mean_edge);
+                                 min_area_in_edges * fp.mean_edge * fp.mean_edge);
+  // Where a mesher graded the mesh towards a small feature, its faces there are smaller
+  // than the mean and a face of the part has less area than the mean resolution asks: by
+  // default a component is kept also when it has as many faces as equilateral triangles
+  // of mean edge length fill that area (an equilateral triangle of edge a has area
+  // sqrt(3) / 4 a^2). A minimum_region_area given is an area only.
+  fp.min_faces = parameters::is_default_parameter<NamedParameters, internal_np::minimum_region_area_t>::value
+                     ? std::size_t(std::ceil(min_area_in_edges / (std::sqrt(3.) / 4)))
+                     : std::numeric_limits<std::size_t>::max();
   const Exactly_flat exact = fp.tau > 0 && std::isfinite(fp.tau) ? exactly_flat_faces(tm, vpm, fim, fp.adjacency, fp.curvature, fp.tau)
                                                                   : Exactly_flat();
   Curved_walls walls;
@@ -237,7 +269,8 @@ Flat_parts flat_parts(const TriangleMesh& tm, VertexPointMap vpm, FaceIndexMap f
                               Partial_wall_test<TriangleMesh, VertexPointMap, FaceIndexMap>(tm, vpm, fim, fp.adjacency, fp.curvature));
   }
   fp.curved_walls = walls.count;
-  fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.label, exact, walls.face);
+  fp.count = label_flat_components(fp.adjacency, fp.curvature, fp.area, fp.tau, fp.min_area, fp.min_faces, fp.label, exact,
+                                   walls.face);
   fp.wall_face.swap(walls.face);
   return fp;
 }
@@ -301,14 +334,20 @@ On a clean mesh (whose planes and blends lie 50 times or more apart in curvature
 `default_flatness_threshold()`) noise makes no flat component, and the default keeps
 those of a few triangles: on a coarse mesh a face between fillets two or three triangles
 wide is no more than that (a box at two edges per fillet radius keeps its six faces). On
-a noisy one it takes about 60 triangles.
+a noisy one it takes about 60 triangles. By default a component of at least 10 faces (58
+on a noisy mesh: as many as equilateral triangles of mean edge length fill the default
+area) is kept whatever its area: where a mesher graded the mesh towards a small feature
+(a short wall below a fillet of small radius), its faces are smaller than the mean and a
+face of the part there has less area than the mean resolution asks.
 
 A plane strip about two edges wide between two fillets has no face whose curvature,
 blurred over an edge length, is below `tau`. On a clean mesh its faces that lie in the
-plane with their three neighbours (normals within 0.006 degrees: planar to rounding) are
-flat all the same: their components (joined across edges, and across corners within the
-plane, where such faces of a narrow strip touch) that touch no face below `tau` are
-initial regions too, if not smaller than `minimum_region_area`. On a noisy mesh no face is
+plane with their neighbours (normals within 0.006 degrees: planar to rounding; a side on
+a crease has none, a face on the border of the mesh is never exactly flat) are flat all
+the same: their components (joined across edges, and across corners within the plane,
+where such faces of a narrow strip touch, with the faces below `tau` they reach whose
+own components were too small) that touch no initial region are initial regions too, if
+not smaller than `minimum_region_area` (or of as many faces as above). On a noisy mesh no face is
 flat in that sense, and only `tau` decides.
 
 A curved wall (the cylinder of a round hole or of a boss, the side of a disc, the
@@ -367,7 +406,9 @@ whose ends are sharp or meet fillets of its own radius) is a blend.
   \cgalParamNBegin{minimum_region_area}
     \cgalParamDescription{flat components of smaller area are noise and form no region}
     \cgalParamType{`double`, at least 0}
-    \cgalParamDefault{4 times the squared mean edge length (about 10 triangles) on a clean mesh, 25 times (about 60) on a noisy one}
+    \cgalParamDefault{4 times the squared mean edge length (about 10 triangles) on a clean mesh, 25 times (about 60) on a noisy one;
+      by default a component of at least 10 faces (58 on a noisy mesh) is kept whatever its area (a mesh graded
+      towards a small feature has smaller faces there); a value given is an area only}
   \cgalParamNEnd
   \cgalParamNBegin{detect_curved_walls}
     \cgalParamDescription{whether curved walls are initial regions; without, a wall is grown
