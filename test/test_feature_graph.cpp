@@ -395,8 +395,6 @@ std::vector<std::size_t> regions_of(const Strip& s, double tau, double t)
   return region;
 }
 
-} // namespace
-
 // A plane meshed as a grid of unit cells, but for a block of `columns` x `rows` cells 0.1
 // wide (the columns and rows through it are as fine across): its faces are flat, and so
 // are the two coarse columns at the left end; every other face is curved (k_max = 1). The
@@ -428,12 +426,7 @@ Graded_grid graded_grid(std::size_t columns, std::size_t rows)
     const bool block = c.x() > 3 && c.x() < block_x && c.y() > 3 && c.y() < block_y, left = c.x() < 2;
     g.in_block.push_back(block);
     g.in_left.push_back(left);
-    Curvatures k;
-    k.k_max = block || left ? 0 : 1;
-    k.k_min = 0;
-    k.d_max = K::Vector_3(1, 0, 0);
-    k.d_min = K::Vector_3(0, 1, 0);
-    g.curv.push_back(k);
+    g.curv.push_back(frame(block || left ? 0 : 1, 0));
   }
   return g;
 }
@@ -447,6 +440,8 @@ std::vector<std::size_t> initial_regions_of(const Graded_grid& g, const NamedPar
                                      np.face_curvature_map(fcm).flatness_threshold(0.5));
   return region;
 }
+
+} // namespace
 
 TEST(InitialRegions, FlatComponentOfSmallFacesIsKeptByItsFaceCount)
 {

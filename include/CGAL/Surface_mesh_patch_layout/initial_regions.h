@@ -170,18 +170,20 @@ Exactly_flat exactly_flat_faces(const TriangleMesh& tm, VertexPointMap vpm, Face
     if(std::abs(curv[i].k_max) < tau) continue;
     // a side on a crease has no neighbour in `adjacency`: the face lies in the plane of
     // those it has (one at least); a face on the border of the mesh is not exactly flat,
-    // as what the part does beyond the border is unknown
-    bool on_border = false;
-    for(auto h : halfedges_around_face(halfedge(f, tm), tm)) on_border = on_border || is_border(opposite(h, tm), tm);
-    bool all = !on_border, any_neighbour = false;
+    // as what the part does beyond the border is unknown (looked at only for the few
+    // faces that are otherwise)
+    bool all = true, any_neighbour = false;
     for(const Face_adjacency::Index j : adjacency[i])
       if(j != Face_adjacency::none)
       {
         all = all && coplanar(i, j);
         any_neighbour = true;
       }
-    out.face[i] = all && any_neighbour;
-    any = any || out.face[i];
+    bool exact = all && any_neighbour;
+    if(exact)
+      for(auto h : halfedges_around_face(halfedge(f, tm), tm)) exact = exact && !is_border(opposite(h, tm), tm);
+    out.face[i] = exact;
+    any = any || exact;
   }
   if(!any) { out.face.clear(); return out; }
   // the faces around the corners of each exactly flat face (a few along the tangency
