@@ -14,6 +14,8 @@
 #include <CGAL/Surface_mesh_patch_layout/compute_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/fit_cell_geometry.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/fillet_spine.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/radius_line.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
@@ -447,15 +449,29 @@ TEST(CellGeometry, CreasesOfTheSharpBox)
   EXPECT_EQ(lengths, (std::multiset<long>{20, 20, 20, 20, 30, 30, 30, 30, 40, 40, 40, 40}));
 }
 
-TEST(CellGeometry, EndRadiiOfVariableRadiusFillets)
+// A plate whose every third edge has a fillet whose radius varies from 0.1 or 0.12 to 0.35
+// (scripts/make_parts.py), at three mesh sizes: the smallest radius 3.3 edges
+// (fine_tapered), 2.4 (small_tapered) and 2.2 edges (coarse_tapered); the vertex normals of
+// a fillet two edges wide turn too little across it.
+struct Tapered_part
 {
-  // a plate whose every third edge has a fillet whose radius varies from 0.1 to 0.35
-  // (scripts/make_parts.py); the B-rep radii along each fillet surface (its sections'
-  // circles), and those of the constant ones, from its B-rep model (data/fine_tapered.brep):
-  // each end radius against the B-rep's radius where the cell's spine ends
-  const auto brep = scoring::read_brep(std::string(SMPL_TEST_DATA_DIR) + "/fine_tapered.brep");
+  const char* name;
+  double h; // the part's mesh size (scripts/make_parts.py)
+};
+
+class EndRadiiOfVariableRadiusFillets : public ::testing::TestWithParam<Tapered_part>
+{
+};
+
+TEST_P(EndRadiiOfVariableRadiusFillets, AreTheBrepRadiiWhereTheSpineEnds)
+{
+  // the B-rep radii along each fillet surface (its sections' circles), and those of the
+  // constant ones, from its B-rep model (data/NAME.brep): each end radius against the
+  // B-rep's radius where the cell's spine ends
+  const Tapered_part part = GetParam();
+  const auto brep = scoring::read_brep(std::string(SMPL_TEST_DATA_DIR) + "/" + part.name + ".brep");
   ASSERT_FALSE(brep.empty());
-  const Fitted_layout f = fitted_layout("fine_tapered");
+  const Fitted_layout f = fitted_layout(part.name);
   std::size_t variable = 0, constant = 0;
   for(std::size_t c = 0; c < f.cells.size(); ++c)
   {
@@ -476,15 +492,75 @@ TEST(CellGeometry, EndRadiiOfVariableRadiusFillets)
     EXPECT_NEAR(std::abs(g.end_radii[0]), r0, 0.05 * r0) << "fillet " << c;
     EXPECT_NEAR(std::abs(g.end_radii[1]), r1, 0.05 * r1) << "fillet " << c;
     // the spine's ends lie on the surface's line of centres (within an edge or so)
-    const double h = 0.03; // the part's mesh size (scripts/make_parts.py)
-    EXPECT_LT(scoring::profile_distance(b->second, g.spine.front()), 2 * h) << "fillet " << c;
-    EXPECT_LT(scoring::profile_distance(b->second, g.spine.back()), 2 * h) << "fillet " << c;
+    EXPECT_LT(scoring::profile_distance(b->second, g.spine.front()), 2 * part.h) << "fillet " << c;
+    EXPECT_LT(scoring::profile_distance(b->second, g.spine.back()), 2 * part.h) << "fillet " << c;
     EXPECT_LE(std::abs(g.radius_range[0]), std::abs(g.radius_range[1]));
     EXPECT_LE(std::abs(g.radius_range[0]), std::min(std::abs(g.end_radii[0]), std::abs(g.end_radii[1])));
     EXPECT_GE(std::abs(g.radius_range[1]), std::max(std::abs(g.end_radii[0]), std::abs(g.end_radii[1])));
   }
   EXPECT_EQ(variable, 4u);
   EXPECT_EQ(constant, 8u);
+}
+
+INSTANTIATE_TEST_SUITE_P(CellGeometry, EndRadiiOfVariableRadiusFillets,
+                         ::testing::Values(Tapered_part{"fine_tapered", 0.03}, Tapered_part{"small_tapered", 0.05},
+                                           Tapered_part{"coarse_tapered", 0.045}),
+                         [](const ::testing::TestParamInfo<Tapered_part>& info) { return std::string(info.param.name); });
+
+TEST(CellGeometry, SectionRadiusOfATaperingPieceFromItsPositions)
+{
+  // a quarter of a canal surface along x whose radius grows as 0.1 + 0.3 x and whose
+  // centre drifts as (0.3 x, 0.3 x) across it (as a fillet's centre moves out from the two
+  // faces it joins with its radius), sampled at seven places along x in [-0.05, 0.05] and seven angles: its radius
+  // at the pieces' mean point, x = 0, is 0.1 whatever the drift and the slope
+  std::vector<PL::internal::Vec3> p;
+  std::vector<double> w;
+  for(int i = -3; i <= 3; ++i)
+    for(int k = 0; k <= 6; ++k)
+    {
+      const double x = 0.05 * i / 3, angle = CGAL_PI / 2 * k / 6, r = 0.1 + 0.3 * x;
+      p.emplace_back(x, 0.3 * x + r * std::cos(angle), 0.3 * x + r * std::sin(angle));
+      w.push_back(1.);
+    }
+  EXPECT_NEAR(PL::internal::local_section_radius(p, w, PL::internal::Vec3(1, 0, 0)), 0.1, 1e-6);
+  // points at one place along the tangent: the circle through them
+  std::vector<PL::internal::Vec3> q;
+  for(int k = 0; k <= 6; ++k) q.emplace_back(0., 0.2 * std::cos(CGAL_PI / 2 * k / 6), 0.2 * std::sin(CGAL_PI / 2 * k / 6));
+  EXPECT_NEAR(PL::internal::local_section_radius(q, std::vector<double>(q.size(), 1.), PL::internal::Vec3(1, 0, 0)), 0.2, 1e-6);
+  // collinear points fix no circle
+  std::vector<PL::internal::Vec3> line;
+  for(int k = 0; k <= 6; ++k) line.emplace_back(0.01 * k, 0.1 * k, 0.);
+  EXPECT_EQ(PL::internal::local_section_radius(line, std::vector<double>(line.size(), 1.), PL::internal::Vec3(1, 0, 0)), 0.);
+}
+
+TEST(CellGeometry, RadiusProfilesRecoverAParabolaAndALineBesideAnOutlier)
+{
+  // radii along a fillet of the law 0.2 + 0.1 x - 0.3 x^2, one of them 0.05 off (a station
+  // in a corner blend): the robust parabola is the law, its bend far beyond its error;
+  // through samples of a line the parabola's bend is nothing
+  std::vector<PL::internal::Radius_sample> bent, straight;
+  for(int i = 0; i <= 10; ++i)
+  {
+    const double x = 0.1 * i;
+    bent.push_back({x, 0.2 + 0.1 * x - 0.3 * x * x + (i == 7 ? 0.05 : 0.), 1.});
+    straight.push_back({x, 0.2 + 0.1 * x + (i == 7 ? 0.05 : 0.), 1.});
+  }
+  const auto parabola = PL::internal::fit_radius_polynomial<2>(bent);
+  ASSERT_TRUE(parabola.valid);
+  EXPECT_NEAR(parabola.c[0], 0.2, 1e-6);
+  EXPECT_NEAR(parabola.c[1], 0.1, 1e-6);
+  EXPECT_NEAR(parabola.c[2], -0.3, 1e-6);
+  EXPECT_GT(std::abs(parabola.c[2]), 3 * parabola.error[2]);
+  const auto line = PL::internal::fit_radius_line(straight);
+  ASSERT_TRUE(line.valid);
+  EXPECT_NEAR(line(0.), 0.2, 1e-6);
+  EXPECT_NEAR(line.slope(), 0.1, 1e-6);
+  const auto flat = PL::internal::fit_radius_polynomial<2>(straight);
+  ASSERT_TRUE(flat.valid);
+  EXPECT_NEAR(flat.c[2], 0., 1e-6);
+  // too few samples, or all at one place, fix no line
+  EXPECT_FALSE(PL::internal::fit_radius_line({{0., 0.1, 1.}, {1., 0.2, 1.}}).valid);
+  EXPECT_FALSE(PL::internal::fit_radius_line({{0.5, 0.1, 1.}, {0.5, 0.2, 1.}, {0.5, 0.3, 1.}}).valid);
 }
 
 TEST(CellGeometry, FacePatchesThatReachIntoBlendsAreTheirPlanes)

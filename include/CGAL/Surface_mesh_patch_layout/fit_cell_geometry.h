@@ -91,8 +91,12 @@ lands on the ball's path; the radius is the one that brings the moved vertices c
 a line or a circle (a fillet along a straight edge or a circular one). A fillet's spine
 follows the balls' centres along it from one end to the other, station by station (by
 the distance along the cell's edges from its first end, or by the angle about its centre
-for a ring), each station with its own radius, so that a variable-radius fillet gets its
-two end radii and its range of radii (`Cell_geometry::end_radii`,
+for a ring), each station with its own radius (the circle through the positions of its
+vertices, whose centre and radius may vary along the station, where it agrees with the
+radius its normals give: the normals of a fillet a few edges wide turn too little across
+it), so that a variable-radius fillet gets its two end radii (a robust parabola, or a
+line where the stations show no bend, through the stations next to each end, taken at
+the end) and its range of radii (`Cell_geometry::end_radii`,
 `Cell_geometry::radius_range`).
 
 The topology comes from the labels alone: the boundary of every cell walked as loops of

@@ -8,6 +8,8 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/surface_fits.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -54,6 +56,69 @@ inline double local_blend_radius(const std::vector<Vec3>& p, const std::vector<V
   // normals spanning less than about 10 degrees give no radius worth the name
   if(!(total > 0) || variance < 0.003 * total) return 0;
   return covariance / variance;
+}
+
+// The radius of a short piece of a fillet of tangent `t` from the positions `p` of its
+// vertices alone: the circle in the plane orthogonal to t whose centre and radius vary
+// linearly along t (six parameters: the centre and its drift, the radius and its slope,
+// for a fillet whose radius varies), fitted by Gauss-Newton steps on the geometric
+// distances from the algebraic circle of the projected points; its radius at the piece's
+// mean point (weights `w`). 0 if the points fix no circle. The vertex normals near a
+// fillet's border average faces that reach onto the flatter faces beside it and turn too
+// little, so that local_blend_radius() comes out too large where a fillet is a few edges
+// wide; the positions of the vertices, on the surface, carry no such bias.
+inline double local_section_radius(const std::vector<Vec3>& p, const std::vector<double>& w, const Vec3& t)
+{
+  if(p.size() < 6) return 0;
+  const Vec3 pm = weighted_mean(p, w);
+  const Vec3 a = normalized(any_orthogonal(t)), b = cross(t, a);
+  std::vector<std::array<double, 2>> q(p.size());
+  std::vector<double> along(p.size());
+  for(std::size_t i = 0; i < p.size(); ++i)
+  {
+    q[i] = {dot(p[i] - pm, a), dot(p[i] - pm, b)};
+    along[i] = dot(p[i] - pm, t);
+  }
+  // points on a line across t fix no circle: the smaller spread of the projected points
+  // a tiny part of the larger
+  double sxx = 0, sxy = 0, syy = 0;
+  for(std::size_t i = 0; i < q.size(); ++i)
+  {
+    sxx += w[i] * q[i][0] * q[i][0];
+    sxy += w[i] * q[i][0] * q[i][1];
+    syy += w[i] * q[i][1] * q[i][1];
+  }
+  const double trace = sxx + syy, gap = std::sqrt((sxx - syy) * (sxx - syy) + 4 * sxy * sxy);
+  if(!(trace - gap > 1e-12 * trace)) return 0;
+  double cx = 0, cy = 0, r = 0;
+  if(!fit_circle_2d(q, w, cx, cy, r, 0)) return 0;
+  typedef Eigen::Matrix<double, 6, 1> Vector6;
+  typedef Eigen::Matrix<double, 6, 6> Matrix6;
+  Vector6 x; // centre (2), its drift along t (2), radius, its slope along t
+  x << cx, cy, 0, 0, r, 0;
+  for(int step = 0; step < 20; ++step)
+  {
+    Matrix6 jtj = Matrix6::Zero();
+    Vector6 jtr = Vector6::Zero();
+    for(std::size_t i = 0; i < p.size(); ++i)
+    {
+      const double s = along[i];
+      const double dx = q[i][0] - x[0] - x[2] * s, dy = q[i][1] - x[1] - x[3] * s, d = std::sqrt(dx * dx + dy * dy);
+      if(d == 0) continue;
+      Vector6 j;
+      j << -dx / d, -dy / d, -dx / d * s, -dy / d * s, -1., -s;
+      jtj += w[i] * j * j.transpose();
+      jtr += w[i] * j * (d - x[4] - x[5] * s);
+    }
+    // a touch of damping, so that points at one place along t (no drift or slope to
+    // find) leave the step defined
+    jtj.diagonal().array() += 1e-12 * jtj.trace();
+    const Vector6 delta = jtj.ldlt().solve(-jtr);
+    if(!delta.allFinite()) return 0;
+    x += delta;
+    if(delta.norm() <= 1e-10 * std::abs(x[4])) break;
+  }
+  return x[4] > 0 && std::isfinite(x[4]) ? x[4] : 0.;
 }
 
 // The spine of a fillet cell from its vertex samples `s` (`interior[i]`: sample i has all
@@ -181,6 +246,14 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
         tangent = dot(vectors[0], tangent) < 0 ? -normalized(vectors[0]) : normalized(vectors[0]);
     }
     if(st.p.size() >= 4 && squared_norm(tangent) > 0.5) st.radius = local_blend_radius(st.p, st.n, st.w, tangent);
+    if(st.radius != 0)
+    {
+      // the radius of the positions where it agrees with the normals' within their bias (a
+      // tenth or so where the fillet is two edges wide); one further off is a circle fitted
+      // to too short an arc or to too few points
+      const double r = local_section_radius(st.p, st.w, tangent);
+      if(r > 0 && std::abs(r / std::abs(st.radius) - 1) < 0.15) st.radius = st.radius > 0 ? r : -r;
+    }
     // a radius of the other side or far from the fitted one is not this fillet's section
     if(st.radius * signed_radius <= 0 || std::abs(st.radius) > 4 * std::abs(signed_radius) ||
        std::abs(st.radius) < 0.25 * std::abs(signed_radius))
@@ -206,9 +279,9 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
     // the stations' scatter about the line is the error of a station's radius, which along
     // a coarse fillet is not independent from one station to the next
     const Radius_line line = fit_radius_line(radii);
-    const double change = std::abs(line.slope) * x;
+    const double change = std::abs(line.slope()) * x;
     variable = line.valid && change > 0.05 * std::abs(signed_radius) && change > 3 * line.scatter &&
-               std::abs(line.slope) > 3 * line.slope_error;
+               std::abs(line.slope()) > 3 * line.slope_error();
   }
   auto radius_of = [&](const Station& st) { return variable && st.radius != 0 ? st.radius : signed_radius; };
   auto centre_of = [&](const Station& st) { return st.point_mean - st.normal_mean * radius_of(st); };
@@ -230,10 +303,11 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
   spine.radius_at_start = spine.radius_at_end = spine.min_radius = spine.max_radius = signed_radius;
   if(!variable) return spine;
   // the radius along the spine: the stations with a radius of their own at their arc
-  // length; at each end a robust line through those of the quarter of the spine next to it
-  // (at least four), weighted down with the distance from the end (tricube), taken at the
-  // end: a variable radius need not vary linearly over the whole fillet, and a smooth law
-  // flattens towards its ends
+  // length; at each end a robust parabola through those of the quarter of the spine next
+  // to it (at least six), weighted down with the distance from the end (tricube), taken at
+  // the end: a variable radius need not vary linearly over the whole fillet, and a smooth
+  // law flattens towards its ends, which a line overshoots. The line where the parabola's
+  // bend is within three standard errors of none, as on a noisy mesh.
   const std::size_t offset = spine.closed ? 0 : 1; // the station points after the start point
   std::vector<Radius_sample> radii;
   for(std::size_t u = 0; u < used.size(); ++u)
@@ -244,7 +318,7 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
     for(const Radius_sample& r : radii) d.push_back(std::abs(r.x - end));
     std::vector<double> sorted = d;
     std::sort(sorted.begin(), sorted.end());
-    const double reach = (std::max)(0.25 * spine.length, sorted[(std::min)(std::size_t(3), sorted.size() - 1)]) * (1 + 1e-9);
+    const double reach = (std::max)(0.25 * spine.length, sorted[(std::min)(std::size_t(5), sorted.size() - 1)]) * (1 + 1e-9);
     std::vector<Radius_sample> near;
     for(std::size_t k = 0; k < radii.size(); ++k)
       if(d[k] <= reach)
@@ -252,6 +326,8 @@ inline Fillet_spine fillet_spine(const Surface_samples& s, const std::vector<boo
         const double v = 1 - std::pow(d[k] / reach, 3);
         near.push_back({radii[k].x - end, radii[k].r, radii[k].w * v * v * v});
       }
+    const Radius_polynomial<2> parabola = fit_radius_polynomial<2>(near);
+    if(parabola.valid && std::abs(parabola.c[2]) > 3 * parabola.error[2]) return parabola(0.);
     const Radius_line line = fit_radius_line(near);
     return line.valid ? line(0.) : signed_radius;
   };
