@@ -507,6 +507,36 @@ INSTANTIATE_TEST_SUITE_P(CellGeometry, EndRadiiOfVariableRadiusFillets,
                                            Tapered_part{"coarse_tapered", 0.045}),
                          [](const ::testing::TestParamInfo<Tapered_part>& info) { return std::string(info.param.name); });
 
+class ConstantRadiusFillets : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(ConstantRadiusFillets, HaveTheBrepRadiusAtBothEnds)
+{
+  // parts whose fillets have one radius each, meshed with noise of 5 and 7 % of an edge: a
+  // block with chamfered and filleted edges and a plate with a hole: no fillet is read
+  // as one whose radius varies, both its end radii within 5 % of the B-rep's (data/NAME.brep)
+  const auto brep = scoring::read_brep(std::string(SMPL_TEST_DATA_DIR) + "/" + GetParam() + ".brep");
+  ASSERT_FALSE(brep.empty());
+  const Fitted_layout f = fitted_layout(GetParam());
+  std::size_t fillets = 0;
+  for(std::size_t c = 0; c < f.cells.size(); ++c)
+  {
+    const Geometry& g = f.cells[c];
+    const auto b = brep.find(f.surface_of_cell[c]);
+    if(g.type != PL::Cell_type::FILLET || b == brep.end() || b->second.cls != 1) continue;
+    const double r = b->second.radius;
+    ASSERT_LT(std::abs(b->second.end_radius[0] - b->second.end_radius[1]), 1e-6 * r) << "surface " << b->first;
+    ++fillets;
+    EXPECT_NEAR(std::abs(g.end_radii[0]), r, 0.05 * r) << "fillet " << c << " ends " << g.end_radii[0] << " " << g.end_radii[1];
+    EXPECT_NEAR(std::abs(g.end_radii[1]), r, 0.05 * r) << "fillet " << c << " ends " << g.end_radii[0] << " " << g.end_radii[1];
+  }
+  EXPECT_GE(fillets, 6u);
+}
+
+INSTANTIATE_TEST_SUITE_P(CellGeometry, ConstantRadiusFillets, ::testing::Values("chamfered_block_noisy", "holed_plate_noisy"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
+
 TEST(CellGeometry, SectionRadiusOfATaperingPieceFromItsPositions)
 {
   // a quarter of a canal surface along x whose radius grows as 0.1 + 0.3 x and whose

@@ -72,43 +72,47 @@ inline double local_section_radius(const std::vector<Vec3>& p, const std::vector
   if(p.size() < 6) return 0;
   const Vec3 pm = weighted_mean(p, w);
   const Vec3 a = normalized(any_orthogonal(t)), b = cross(t, a);
-  std::vector<std::array<double, 2>> q(p.size());
-  std::vector<double> along(p.size());
-  for(std::size_t i = 0; i < p.size(); ++i)
+  // at most a few hundred of the points (every k-th), which fix a circle as well as all
+  // of a station on a fine mesh do
+  const std::size_t stride = (p.size() + 255) / 256;
+  std::vector<std::array<double, 2>> q;
+  std::vector<double> along, weight;
+  for(std::size_t i = 0; i < p.size(); i += stride)
   {
-    q[i] = {dot(p[i] - pm, a), dot(p[i] - pm, b)};
-    along[i] = dot(p[i] - pm, t);
+    q.push_back({dot(p[i] - pm, a), dot(p[i] - pm, b)});
+    along.push_back(dot(p[i] - pm, t));
+    weight.push_back(w[i]);
   }
   // points on a line across t fix no circle: the smaller spread of the projected points
   // a tiny part of the larger
   double sxx = 0, sxy = 0, syy = 0;
   for(std::size_t i = 0; i < q.size(); ++i)
   {
-    sxx += w[i] * q[i][0] * q[i][0];
-    sxy += w[i] * q[i][0] * q[i][1];
-    syy += w[i] * q[i][1] * q[i][1];
+    sxx += weight[i] * q[i][0] * q[i][0];
+    sxy += weight[i] * q[i][0] * q[i][1];
+    syy += weight[i] * q[i][1] * q[i][1];
   }
   const double trace = sxx + syy, gap = std::sqrt((sxx - syy) * (sxx - syy) + 4 * sxy * sxy);
   if(!(trace - gap > 1e-12 * trace)) return 0;
   double cx = 0, cy = 0, r = 0;
-  if(!fit_circle_2d(q, w, cx, cy, r, 0)) return 0;
+  if(!fit_circle_2d(q, weight, cx, cy, r, 0)) return 0;
   typedef Eigen::Matrix<double, 6, 1> Vector6;
   typedef Eigen::Matrix<double, 6, 6> Matrix6;
   Vector6 x; // centre (2), its drift along t (2), radius, its slope along t
   x << cx, cy, 0, 0, r, 0;
-  for(int step = 0; step < 20; ++step)
+  for(int step = 0; step < 10; ++step)
   {
     Matrix6 jtj = Matrix6::Zero();
     Vector6 jtr = Vector6::Zero();
-    for(std::size_t i = 0; i < p.size(); ++i)
+    for(std::size_t i = 0; i < q.size(); ++i)
     {
       const double s = along[i];
       const double dx = q[i][0] - x[0] - x[2] * s, dy = q[i][1] - x[1] - x[3] * s, d = std::sqrt(dx * dx + dy * dy);
       if(d == 0) continue;
       Vector6 j;
       j << -dx / d, -dy / d, -dx / d * s, -dy / d * s, -1., -s;
-      jtj += w[i] * j * j.transpose();
-      jtr += w[i] * j * (d - x[4] - x[5] * s);
+      jtj += weight[i] * j * j.transpose();
+      jtr += weight[i] * j * (d - x[4] - x[5] * s);
     }
     // a touch of damping, so that points at one place along t (no drift or slope to
     // find) leave the step defined
@@ -116,7 +120,7 @@ inline double local_section_radius(const std::vector<Vec3>& p, const std::vector
     const Vector6 delta = jtj.ldlt().solve(-jtr);
     if(!delta.allFinite()) return 0;
     x += delta;
-    if(delta.norm() <= 1e-10 * std::abs(x[4])) break;
+    if(delta.norm() <= 1e-6 * std::abs(x[4])) break;
   }
   return x[4] > 0 && std::isfinite(x[4]) ? x[4] : 0.;
 }
