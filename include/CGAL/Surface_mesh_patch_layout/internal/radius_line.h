@@ -58,7 +58,7 @@ Radius_polynomial<D> fit_radius_polynomial(const std::vector<Radius_sample>& sam
   Radius_polynomial<D> fit;
   const std::size_t n = samples.size();
   if(n < std::size_t(D + 2)) return fit;
-  double r_scale = 0, w_total = 0, x_scale = 0;
+  double r_scale = 0, w_total = 0;
   for(const Radius_sample& s : samples) { r_scale += s.w * std::abs(s.r); w_total += s.w; }
   if(!(w_total > 0)) return fit;
   r_scale /= w_total;
@@ -98,7 +98,7 @@ Radius_polynomial<D> fit_radius_polynomial(const std::vector<Radius_sample>& sam
     std::nth_element(deviation.begin(), deviation.begin() + long(n / 2), deviation.end());
     fit.scatter = 1.4826 * deviation[n / 2];
     // the change of the polynomial over the samples' reach from their mean x
-    x_scale = std::abs(sx / sw) + 1;
+    const double x_scale = std::abs(sx / sw) + 1;
     double change = 0, scale = 1;
     for(int k = 0; k <= D; ++k, scale *= x_scale) change += std::abs(c[k] - fit.c[std::size_t(k)]) * scale;
     const bool settled = !robust || (round > 0 && change <= 1e-9 * r_scale);

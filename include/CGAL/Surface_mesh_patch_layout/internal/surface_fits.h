@@ -239,7 +239,9 @@ inline Primitive_fit fit_plane(const Surface_samples& s)
 
 // The circle through 2D points (x, y) in the least-squares sense: the algebraic fit
 // x^2 + y^2 + D x + E y + F = 0 (Kasa), then Gauss-Newton steps on the geometric
-// distances (`steps` of them at most). Returns false for collinear points.
+// distances (`steps` of them at most). Returns false where the algebraic fit has no real
+// circle; points on a line may still give one of any radius, so a caller that can meet
+// them checks their spread first (see local_section_radius()).
 inline bool fit_circle_2d(const std::vector<std::array<double, 2>>& q, const std::vector<double>& w,
                           double& cx, double& cy, double& r, int steps = 10)
 {
