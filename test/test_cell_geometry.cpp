@@ -16,6 +16,7 @@
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/fillet_spine.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/radius_line.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/tangent_blend.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
@@ -351,6 +352,19 @@ Fitted_layout fitted_layout(const std::string& name)
   return f;
 }
 
+// The FILLET cells of `f` whose B-rep surface is a fillet (class 1) of `brep`, with it.
+std::vector<std::pair<std::size_t, const scoring::Brep_surface*>>
+fillets_of_brep_fillets(const Fitted_layout& f, const std::map<int, scoring::Brep_surface>& brep)
+{
+  std::vector<std::pair<std::size_t, const scoring::Brep_surface*>> out;
+  for(std::size_t c = 0; c < f.cells.size(); ++c)
+  {
+    const auto b = brep.find(f.surface_of_cell[c]);
+    if(f.cells[c].type == PL::Cell_type::FILLET && b != brep.end() && b->second.cls == 1) out.emplace_back(c, &b->second);
+  }
+  return out;
+}
+
 } // namespace
 
 TEST(CellGeometry, TopologyOfTheBoxAsItsBrep)
@@ -519,23 +533,143 @@ TEST_P(ConstantRadiusFillets, HaveTheBrepRadiusAtBothEnds)
   const auto brep = scoring::read_brep(std::string(SMPL_TEST_DATA_DIR) + "/" + GetParam() + ".brep");
   ASSERT_FALSE(brep.empty());
   const Fitted_layout f = fitted_layout(GetParam());
-  std::size_t fillets = 0;
-  for(std::size_t c = 0; c < f.cells.size(); ++c)
+  const auto fillets = fillets_of_brep_fillets(f, brep);
+  for(const auto& fillet : fillets)
   {
-    const Geometry& g = f.cells[c];
-    const auto b = brep.find(f.surface_of_cell[c]);
-    if(g.type != PL::Cell_type::FILLET || b == brep.end() || b->second.cls != 1) continue;
-    const double r = b->second.radius;
-    ASSERT_LT(std::abs(b->second.end_radius[0] - b->second.end_radius[1]), 1e-6 * r) << "surface " << b->first;
-    ++fillets;
-    EXPECT_NEAR(std::abs(g.end_radii[0]), r, 0.05 * r) << "fillet " << c << " ends " << g.end_radii[0] << " " << g.end_radii[1];
-    EXPECT_NEAR(std::abs(g.end_radii[1]), r, 0.05 * r) << "fillet " << c << " ends " << g.end_radii[0] << " " << g.end_radii[1];
+    const Geometry& g = f.cells[fillet.first];
+    const scoring::Brep_surface& b = *fillet.second;
+    const double r = b.radius;
+    ASSERT_LT(std::abs(b.end_radius[0] - b.end_radius[1]), 1e-6 * r) << "surface " << f.surface_of_cell[fillet.first];
+    EXPECT_NEAR(std::abs(g.end_radii[0]), r, 0.05 * r) << "fillet " << fillet.first << " ends " << g.end_radii[0] << " " << g.end_radii[1];
+    EXPECT_NEAR(std::abs(g.end_radii[1]), r, 0.05 * r) << "fillet " << fillet.first << " ends " << g.end_radii[0] << " " << g.end_radii[1];
   }
-  EXPECT_GE(fillets, 6u);
+  EXPECT_GE(fillets.size(), 6u);
 }
 
 INSTANTIATE_TEST_SUITE_P(CellGeometry, ConstantRadiusFillets, ::testing::Values("chamfered_block_noisy", "holed_plate_noisy"),
                          [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
+
+class FilletsOneOrTwoEdgesWide : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(FilletsOneOrTwoEdgesWide, HaveTheBrepRadius)
+{
+  // parts whose fillets (of one radius each) are 1.5 to 3 edges wide, so that their cells
+  // reach a face row onto the faces they join: every fillet's radius within 1 % of the
+  // B-rep's (data/NAME.brep)
+  const auto brep = scoring::read_brep(std::string(SMPL_TEST_DATA_DIR) + "/" + GetParam() + ".brep");
+  ASSERT_FALSE(brep.empty());
+  const Fitted_layout f = fitted_layout(GetParam());
+  const auto fillets = fillets_of_brep_fillets(f, brep);
+  for(const auto& fillet : fillets)
+    EXPECT_NEAR(std::abs(f.cells[fillet.first].blend_radius), fillet.second->radius, 0.01 * fillet.second->radius)
+        << "fillet " << fillet.first;
+  EXPECT_GE(fillets.size(), 4u);
+}
+
+INSTANTIATE_TEST_SUITE_P(CellGeometry, FilletsOneOrTwoEdgesWide,
+                         ::testing::Values("small_obround_plate", "small_rounded_rectangle_plate", "graded_pad_plate",
+                                           "coarse_box"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
+
+TEST(CellGeometry, FilletTangentToTwoPlanesFromAShortArc)
+{
+  // planes z = 0 and one turned by 45 degrees about the x axis, meeting along it, and a
+  // convex fillet of radius 0.2 between them: its centre line is 0.2 below both. Sampled
+  // at three angles of its eighth of a turn and one row on each plane beyond its tangency
+  // lines, as a fillet cell one face row wider than the fillet is; the vertices on the
+  // faces say nothing of the radius, and the tangent fit leaves them out
+  using PL::internal::Vec3;
+  const double r = 0.2, turn = CGAL_PI / 4;
+  PL::internal::Primitive_fit top, chamfer;
+  top.valid = chamfer.valid = true;
+  top.point = Vec3(0, 0, 0);
+  top.axis = Vec3(0, 0, 1);
+  chamfer.point = Vec3(0, 0, 0);
+  chamfer.axis = Vec3(0, std::sin(turn), std::cos(turn));
+  // in the section across x: the centre, 0.2 below both planes, and the arc from the
+  // tangency line on the top plane (angle 0, straight above the centre) to the one on the
+  // chamfer (angle 45 degrees)
+  const double cy = -r * std::tan(turn / 2), cz = -r;
+  auto on_arc = [&](double a) { return std::array<double, 2>{{cy + r * std::sin(a), cz + r * std::cos(a)}}; };
+  PL::internal::Surface_samples s;
+  for(int i = 0; i <= 10; ++i)
+  {
+    const double x = 0.1 * i;
+    std::vector<std::array<double, 2>> section = {on_arc(0), on_arc(turn / 2), on_arc(turn)};
+    section.push_back({{cy - 0.1, 0.}}); // on the top plane, beyond the arc
+    const std::array<double, 2> end = on_arc(turn); // on the chamfer, beyond the arc
+    section.push_back({{end[0] + 0.1 * std::cos(turn), end[1] - 0.1 * std::sin(turn)}});
+    for(const auto& yz : section)
+    {
+      s.point.emplace_back(x, yz[0], yz[1]);
+      s.point_weight.push_back(1.);
+    }
+  }
+  PL::internal::Primitive_fit free;
+  free.valid = true;
+  free.kind = PL::internal::Fitted_kind::CYLINDER;
+  free.axis = Vec3(1, 0, 0);
+  free.point = Vec3(0, cy, cz - 0.02); // a free fit 10 % too large
+  free.radius = 1.1 * r;
+  const PL::internal::Primitive_fit t = PL::internal::tangent_refit(free, top, chamfer, s, 1e-3);
+  ASSERT_TRUE(t.valid);
+  EXPECT_NEAR(t.radius, r, 1e-9);
+  EXPECT_NEAR(std::abs(t.axis.x), 1., 1e-12);
+  EXPECT_NEAR(t.point.y, cy, 1e-9);
+  EXPECT_NEAR(t.point.z, cz, 1e-9);
+  // planes that do not meet (parallel) fix no fillet between them
+  EXPECT_FALSE(PL::internal::tangent_refit(free, top, top, s, 1e-3).valid);
+}
+
+TEST(CellGeometry, FilletTangentToAPlaneAndACylinderAboutItsNormal)
+{
+  // a boss of radius 1 about z on the plane z = 0, and the concave fillet of radius 0.1
+  // around its foot: a torus of major radius 1.1 about z whose tube centre is 0.1 above the
+  // plane. Samples on the quarter arc and on the two faces beyond it
+  using PL::internal::Vec3;
+  const double R = 1, r = 0.1;
+  PL::internal::Primitive_fit plane, boss;
+  plane.valid = boss.valid = true;
+  plane.point = Vec3(0, 0, 0);
+  plane.axis = Vec3(0, 0, 1);
+  boss.kind = PL::internal::Fitted_kind::CYLINDER;
+  boss.point = Vec3(0, 0, 0.5);
+  boss.axis = Vec3(0, 0, -1);
+  boss.radius = R;
+  PL::internal::Surface_samples s;
+  for(int i = 0; i < 24; ++i)
+  {
+    const double phi = 2 * CGAL_PI * i / 24;
+    const Vec3 out(std::cos(phi), std::sin(phi), 0);
+    for(int k = 0; k <= 4; ++k)
+    {
+      const double a = CGAL_PI / 2 * k / 4; // from the cylinder (a = 0) to the plane
+      s.point.push_back(out * (R + r - r * std::cos(a)) + Vec3(0, 0, r - r * std::sin(a)));
+      s.point_weight.push_back(1.);
+    }
+    s.point.push_back(out * (R + r + 0.05)); // on the plane
+    s.point.push_back(out * R + Vec3(0, 0, r + 0.05)); // on the boss
+    s.point_weight.insert(s.point_weight.end(), 2, 1.);
+  }
+  PL::internal::Primitive_fit free;
+  free.valid = true;
+  free.kind = PL::internal::Fitted_kind::TORUS;
+  free.point = Vec3(0, 0, 0.1);
+  free.axis = Vec3(0, 0, 1);
+  free.radius = 1.1;
+  free.minor_radius = 0.108;
+  const PL::internal::Primitive_fit t = PL::internal::tangent_refit(free, plane, boss, s, 1e-3);
+  ASSERT_TRUE(t.valid);
+  EXPECT_EQ(t.kind, PL::internal::Fitted_kind::TORUS);
+  EXPECT_NEAR(t.minor_radius, r, 1e-9);
+  EXPECT_NEAR(t.radius, R + r, 1e-9);
+  EXPECT_NEAR(t.point.z, r, 1e-9);
+  // a cylinder whose axis is not the plane's normal: no face of revolution about one axis
+  boss.axis = Vec3(1, 0, 0);
+  EXPECT_FALSE(PL::internal::tangent_refit(free, plane, boss, s, 1e-3).valid);
+}
 
 TEST(CellGeometry, SectionRadiusOfATaperingPieceFromItsPositions)
 {

@@ -110,7 +110,13 @@ struct Cell_geometry
   /// FILLET and NODE_PATCH cells: the radius of the balls whose envelope it is (a
   /// constant-radius blend along a straight or circular edge), positive where the cell is
   /// convex (its normals point away from the centres of the balls), negative where it is
-  /// concave; 0 for other cells.
+  /// concave; 0 for other cells. Where `surface` is a cylinder or a torus, it is its
+  /// radius (the torus's minor radius). A FILLET whose `joined_faces` are two planes, or
+  /// faces of revolution about one axis (a plane across it, cylinders, cones), has the
+  /// cylinder or torus tangent to both of them as fitted, of the radius that fits its
+  /// vertices between the two tangency lines best, where that follows them at most twice as
+  /// far as the free fit does and its radius is within 15 % of the free fit's (else the
+  /// fillet is not tangent to the faces as fitted, and the free fit stays).
   FT blend_radius = 0;
   /// With `blend_radius`: the root mean square distance of the balls' centres (each vertex
   /// moved by the radius against its normal) to the line or circle they run along; small
@@ -145,15 +151,18 @@ struct Cell_geometry
   std::vector<Point_3> spine;
   FT spine_length = 0; ///< the length of `spine`: the length of the fillet along its edge
   /// FILLET cells with a `blend_radius`: the ball radius at the first and the last point
-  /// of the spine (signed as `blend_radius`). The local radius of each station is the one
-  /// whose ball centres gather closest across the fillet, in the plane across the
-  /// direction in which the station's normals do not turn; where a line through these
+  /// of the spine (signed as `blend_radius`). The local radius of each station is that of
+  /// the circle fitted to its vertices in the plane across the direction in which the
+  /// station's normals do not turn (its centre and radius may vary linearly along the
+  /// station), where it is within 15 % of the radius whose ball centres gather closest
+  /// across the fillet, else the latter; where a line through these
   /// radii (robust to outliers: stations that reach into a corner) changes along the spine
   /// by more than 5 % of the radius, three times the stations' scatter about it and three
   /// standard errors, the fillet is of variable radius and each end radius is a robust
-  /// line through the stations of the quarter of the spine next to it (at least four),
-  /// weighted down with their distance from the end, taken at the end. Else (and for a
-  /// ring) both are `blend_radius`.
+  /// parabola through the stations of the quarter of the spine next to it (at least six),
+  /// weighted down with their distance from the end, taken at the end (a robust line where
+  /// the parabola's bend is within three standard errors of none). Else (and for a ring)
+  /// both are `blend_radius`.
   std::array<FT, 2> end_radii = {{0, 0}};
   /// The smallest and the largest magnitude of the radii along the spine of a
   /// variable-radius fillet (its end radii and the local radii, each the median of three

@@ -15,6 +15,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/input_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/parameter_checks.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/surface_fits.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/tangent_blend.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -23,6 +24,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <CGAL/tags.h>
+#include <CGAL/use.h>
 
 #include <algorithm>
 #include <array>
@@ -334,7 +336,10 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     return fillet_spine(s, interior.empty() ? std::vector<bool>(s.point.size(), true) : interior, cell_edges, start, finish,
                         radius, (std::max)(0.5 * std::abs(radius), 2 * h));
   };
-  // fits cell c: writes out[c] only
+  // the surface fitted to each face patch (invalid for the other cells and where none fits)
+  std::vector<Primitive_fit> face_fit(number_of_cells);
+  // fits cell c: writes out[c] and face_fit[c] only, and reads face_fit of the face patches
+  // a fillet joins
   auto fit_cell = [&](std::size_t c, Workspace& ws) {
     std::vector<std::size_t>& slot = ws.slot;
     Cell_geometry<GT>& cell = out[c];
@@ -474,7 +479,22 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
       spread = spine_residual(*spine_samples, signed_blend);
     }
     const int chosen = choose(best_rms());
-    const Primitive_fit& f = chosen >= 0 ? fits[chosen] : fits[0];
+    Primitive_fit f = chosen >= 0 ? fits[chosen] : fits[0];
+    if(type == Cell_type::FACE_PATCH && chosen >= 0) face_fit[c] = f;
+    // a fillet of constant radius is tangent to the faces it joins (see tangent_refit())
+    if(type == Cell_type::FILLET && signed_blend != 0 && cell.joined_faces[0] < number_of_cells &&
+       cell.joined_faces[1] < number_of_cells)
+    {
+      const Primitive_fit tangent =
+          tangent_refit(f, face_fit[cell.joined_faces[0]], face_fit[cell.joined_faces[1]], few, 0.5 * tolerance);
+      if(tangent.valid)
+      {
+        f = tangent;
+        measure_on(s, f);
+        signed_blend = (signed_blend > 0 ? 1. : -1.) * (f.kind == Fitted_kind::TORUS ? f.minor_radius : f.radius);
+        if(spine_samples) spread = spine_residual(*spine_samples, signed_blend);
+      }
+    }
     cell.surface = chosen >= 0 ? types[chosen] : Surface_type::FREE_FORM;
     cell.point = to_point(chosen >= 0 || !fits[0].valid ? f.point : weighted_mean(s.point, s.point_weight));
     cell.axis = to_vector(f.axis);
@@ -509,28 +529,37 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
     }
     for(std::size_t v : used) slot[v] = std::size_t(-1);
   };
-  // the cells are independent: in parallel, the largest first, as they come free, each
-  // thread with a workspace of its own; the result is the same in either mode
+  // the face patches first, then the blends, which read the surfaces of the faces they
+  // join; within each, the cells are independent: in parallel, the largest first, as they
+  // come free, each thread with a workspace of its own; the result is the same in either mode
+  std::vector<std::size_t> order(number_of_cells);
+  for(std::size_t c = 0; c < number_of_cells; ++c) order[c] = c;
+  const auto blends = std::stable_partition(order.begin(), order.end(),
+                                            [&](std::size_t c) { return type_of[c] == Cell_type::FACE_PATCH; });
 #ifdef CGAL_LINKED_WITH_TBB
   if(std::is_convertible<Concurrency_tag, CGAL::Parallel_tag>::value)
   {
-    std::vector<std::size_t> order(number_of_cells);
-    for(std::size_t c = 0; c < number_of_cells; ++c) order[c] = c;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return faces_of(a).size() > faces_of(b).size(); });
+    const std::size_t number_of_face_patches = std::size_t(blends - order.begin());
+    auto larger = [&](std::size_t a, std::size_t b) { return faces_of(a).size() > faces_of(b).size(); };
+    std::stable_sort(order.begin(), blends, larger);
+    std::stable_sort(blends, order.end(), larger);
     tbb::enumerable_thread_specific<Workspace> workspaces([&]() { return Workspace(num_vertices(tm)); });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, number_of_cells, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      Workspace& ws = workspaces.local();
-      for(std::size_t i = r.begin(); i != r.end(); ++i) fit_cell(order[i], ws);
-    });
+    for(const auto& range : {std::make_pair(std::size_t(0), number_of_face_patches),
+                             std::make_pair(number_of_face_patches, number_of_cells)})
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(range.first, range.second, 1),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          Workspace& ws = workspaces.local();
+                          for(std::size_t i = r.begin(); i != r.end(); ++i) fit_cell(order[i], ws);
+                        });
     return out;
   }
 #else
   static_assert(!std::is_convertible<Concurrency_tag, CGAL::Parallel_tag>::value,
                 "CGAL::Parallel_tag requested but TBB is not linked");
 #endif
+  CGAL_USE(blends);
   Workspace ws(num_vertices(tm));
-  for(std::size_t c = 0; c < number_of_cells; ++c) fit_cell(c, ws);
+  for(std::size_t c : order) fit_cell(c, ws);
   return out;
 }
 
