@@ -110,8 +110,8 @@ struct Cell_geometry
   /// FILLET and NODE_PATCH cells: the radius of the balls whose envelope it is (a
   /// constant-radius blend along a straight or circular edge), positive where the cell is
   /// convex (its normals point away from the centres of the balls), negative where it is
-  /// concave; 0 for other cells. Where `surface` is a cylinder or a torus, it is its
-  /// radius (the torus's minor radius). A FILLET whose `joined_faces` are two planes, or
+  /// concave; 0 for other cells. Where `surface` is a cylinder or a sphere, it is its
+  /// radius; a torus, its minor radius. A FILLET whose `joined_faces` are two planes, or
   /// faces of revolution about one axis (a plane across it, cylinders, cones), has the
   /// cylinder or torus tangent to both of them as fitted, of the radius that fits its
   /// vertices between the two tangency lines best, where that follows them at most twice as
