@@ -154,24 +154,27 @@ inline void measure_on(const Surface_samples& s, Primitive_fit& f)
   if(f.valid) measure_fit(s, f, [&](const Vec3& p) { return distance_to(f, p); });
 }
 
-// The distance within which a sample is an inlier of fit `f`: two robust standard
-// deviations of the distances of the samples (a standard deviation is 1.4826 times their
-// weighted median), at least `least`.
-inline double inlier_band(const Surface_samples& s, const Primitive_fit& f, double least)
+// Two robust standard deviations of the distances `d` (|distance|, weight; a standard
+// deviation is 1.4826 times their weighted median), at least `least`; sorts `d`.
+inline double robust_band(std::vector<std::pair<double, double>>& d, double least)
 {
-  std::vector<std::pair<double, double>> d; // |distance|, weight
-  d.reserve(s.point.size());
   double total = 0;
-  for(std::size_t i = 0; i < s.point.size(); ++i)
-  {
-    d.emplace_back(std::abs(distance_to(f, s.point[i])), s.point_weight[i]);
-    total += s.point_weight[i];
-  }
+  for(const auto& x : d) total += x.second;
   std::sort(d.begin(), d.end());
   double below = 0, median = 0;
   for(const auto& x : d)
     if((below += x.second) >= 0.5 * total) { median = x.first; break; }
   return (std::max)(2 * 1.4826 * median, least);
+}
+
+// The distance within which a sample is an inlier of fit `f`: the robust_band() of the
+// distances of the samples.
+inline double inlier_band(const Surface_samples& s, const Primitive_fit& f, double least)
+{
+  std::vector<std::pair<double, double>> d; // |distance|, weight
+  d.reserve(s.point.size());
+  for(std::size_t i = 0; i < s.point.size(); ++i) d.emplace_back(std::abs(distance_to(f, s.point[i])), s.point_weight[i]);
+  return robust_band(d, least);
 }
 
 // The samples of `s` within `band` of fit `f`: its vertices, and its faces by their centroid.

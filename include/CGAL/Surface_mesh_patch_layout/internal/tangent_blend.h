@@ -122,8 +122,7 @@ struct Tangent_circle
   bool valid = false;
   double radius = 0;
   std::array<double, 2> centre = {{0., 0.}};
-  double rms = 0;        // of the points on its arc within the inlier band
-  std::size_t on_arc = 0; // how many points are on its arc
+  double rms = 0;           // of the points on its arc within the inlier band
   std::vector<bool> inlier; // by point: on its arc and within the inlier band
 };
 
@@ -184,12 +183,7 @@ inline Tangent_circle fit_tangent_circle(const Blend_section& section, const std
       residual.emplace_back(std::abs(f), w[i]);
     }
     if(arc.size() < 4) return Tangent_circle();
-    std::sort(residual.begin(), residual.end());
-    double arc_weight = 0, below = 0, median = 0;
-    for(const auto& e : residual) arc_weight += e.second;
-    for(const auto& e : residual)
-      if((below += e.second) >= 0.5 * arc_weight) { median = e.first; break; }
-    const double band = (std::max)(2 * 1.4826 * median, least_band);
+    const double band = robust_band(residual, least_band);
     double fg = 0, gg = 0, ff = 0, inlier_weight = 0;
     out.inlier.assign(q.size(), false);
     for(const On_arc& p : arc)
@@ -204,7 +198,6 @@ inline Tangent_circle fit_tangent_circle(const Blend_section& section, const std
     if(!(gg > 1e-12 * inlier_weight)) return Tangent_circle();
     const double delta = -fg / gg;
     out.rms = std::sqrt(ff / inlier_weight);
-    out.on_arc = arc.size();
     if(!(r + delta > 0)) return Tangent_circle();
     r += delta;
     if(std::abs(delta) <= 1e-9 * r) break;
