@@ -31,7 +31,8 @@
 // area whose patch type is the B-rep class (ours only: the peers give no types); B-rep
 // surfaces matched one to one by a patch with IoU > 0.8; mean and 95th percentile
 // distance from the patch boundaries to the B-rep boundaries, in mean edge lengths; time
-// (no file I/O). Faces of class 4 (blends cut open by the border) are not scored.
+// (no file I/O); F1 score by area of the patches typed fillet or node patch against the
+// B-rep blends (classes 1 and 2; ours only). Faces of class 4 (blends cut open by the border) are not scored.
 
 #include "brep_scoring.h"
 #include "cell_geometry_score.h"
@@ -125,11 +126,12 @@ void print_row(const std::string& name, const char* method, const Part& p, const
                const scoring::Partition_score& s, double seconds)
 {
   tally.add(method, s.matched, s.surfaces);
-  char share[32] = "-";
+  char share[32] = "-", blend_f1[32] = "-";
   if(std::isfinite(s.type_share)) std::snprintf(share, sizeof share, "%.1f %%", 100 * s.type_share);
-  std::printf("| %s | %s | %zu | %zu/%zu/%zu | %s | %s | %zu/%zu | %.2f / %.2f | %.2f |\n", name.c_str(), method,
+  if(std::isfinite(s.blend_f1)) std::snprintf(blend_f1, sizeof blend_f1, "%.3f", s.blend_f1);
+  std::printf("| %s | %s | %zu | %zu/%zu/%zu | %s | %s | %zu/%zu | %.2f / %.2f | %.2f | %s |\n", name.c_str(), method,
               p.mesh.number_of_faces(), p.brep[0], p.brep[1], p.brep[2], patches.c_str(), share, s.matched, s.surfaces,
-              s.mean_distance, s.p95_distance, seconds);
+              s.mean_distance, s.p95_distance, seconds, blend_f1);
 }
 
 void print_unmatched(const Part& p, const scoring::Partition_score& s)
@@ -257,8 +259,8 @@ int main(int argc, char** argv)
     if(entry.path().extension() == ".off" && std::filesystem::exists(std::filesystem::path(entry.path()).replace_extension(".gt")))
       names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
-  std::printf("| part | method | triangles | B-rep planes/fillets/nodes | patches (face/fillet/node) | type share | matched IoU>0.8 | boundary distance mean / p95 (h) | time (s) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| part | method | triangles | B-rep planes/fillets/nodes | patches (face/fillet/node) | type share | matched IoU>0.8 | boundary distance mean / p95 (h) | time (s) | blend F1 (area) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   int status = 0;
   for(const std::string& n : names)
   {

@@ -39,6 +39,10 @@ constexpr int no_type = -1;
 struct Partition_score
 {
   double type_share = std::numeric_limits<double>::quiet_NaN(); // NaN without types
+  // F1 score by area of the blends (fillets and node patches, classes 1 and 2) against the
+  // patches typed fillet or node patch: 2 |both| / (|B-rep blends| + |blend patches|);
+  // NaN without types or where neither has any area
+  double blend_f1 = std::numeric_limits<double>::quiet_NaN();
   std::size_t surfaces = 0;      // B-rep surfaces with a defined answer
   std::size_t matched = 0;       // matched one to one by a patch with IoU > 0.8
   std::size_t planes = 0, matched_planes = 0; // the same for the planes (class 0) alone
@@ -79,6 +83,8 @@ inline Partition_score score_partition(const Mesh& input, const Mesh& m, const s
 {
   Partition_score s;
   double total = 0, right = 0;
+  double blend_brep = 0, blend_patch = 0, blend_both = 0;
+  const auto is_blend = [](int c) { return c == 1 || c == 2; };
   std::map<int, double> surface_area;
   std::map<std::size_t, double> patch_area;
   std::map<std::pair<int, std::size_t>, double> both;
@@ -89,11 +95,18 @@ inline Partition_score score_partition(const Mesh& input, const Mesh& m, const s
     const double a = CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, m));
     total += a;
     if(type && (*type)[f] == cls[src]) right += a;
+    if(type)
+    {
+      if(is_blend(cls[src])) blend_brep += a;
+      if(is_blend((*type)[f])) blend_patch += a;
+      if(is_blend(cls[src]) && is_blend((*type)[f])) blend_both += a;
+    }
     surface_area[surface[src]] += a;
     patch_area[patch[f]] += a;
     both[{surface[src], patch[f]}] += a;
   }
   if(type && total > 0) s.type_share = right / total;
+  if(type && blend_brep + blend_patch > 0) s.blend_f1 = 2 * blend_both / (blend_brep + blend_patch);
   s.surfaces = surface_area.size();
   std::map<int, int> class_of;
   for(face_descriptor f : input.faces()) class_of[surface[f]] = cls[f];

@@ -252,7 +252,9 @@ TEST_P(CellsOnPart, MatchTheBrepSurfacesOneToOne)
   const Cut_result r = cut(p.mesh);
   const auto s = score(p, r.mesh, r.source, r.patch, r.type);
   RecordProperty("type_share", std::to_string(s.type_share));
+  RecordProperty("blend_f1", std::to_string(s.blend_f1));
   EXPECT_GE(s.type_share, 0.97);
+  EXPECT_GE(s.blend_f1, 0.97);
   EXPECT_EQ(s.matched, s.surfaces);
   EXPECT_TRUE(cells_connected(r.mesh, r.patch));
   EXPECT_NEAR(PMP::area(r.mesh) / PMP::area(p.mesh), 1., 1e-9);
