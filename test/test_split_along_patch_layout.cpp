@@ -351,6 +351,23 @@ TEST(SplitAlongPatchLayout, NoisyBoxTypeShareAndMatches)
   }
 }
 
+TEST(SplitAlongPatchLayout, FacePatchesKeepTheirFacesWhereCurvesLeaveAGap)
+{
+  // stepped_shaft_coarse: the flood from the curves of a sliver of a face patch beside a
+  // cylinder gets through a gap in the curves between them and labels much of the
+  // cylinder with the sliver's cell. Faces outside their region's face patch go back to
+  // it, so the cells' boundaries lie within an edge of the B-rep's at the 95th percentile
+  // and every surface but the step annulus (a few edges wide between a crease and a
+  // fillet, see PlaneBetweenACreaseAndAFilletIsAnInitialRegion) is matched.
+  const cad::Part p = cad::load("stepped_shaft_coarse");
+  const Cut_result r = cut(p.mesh);
+  const auto s = score(p, r.mesh, r.source, r.patch, r.type);
+  RecordProperty("p95_distance", std::to_string(s.p95_distance));
+  EXPECT_LT(s.p95_distance, 1.);
+  EXPECT_GE(s.matched + 1, s.surfaces);
+  EXPECT_TRUE(cells_connected(r.mesh, r.patch));
+}
+
 TEST(LabelFaces, EveryInputFaceInOneCellWithoutChangingTheMesh)
 {
   const cad::Part p = cad::load("small_box");

@@ -213,6 +213,59 @@ void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleM
                         [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) { return face(opposite(h, tm), tm); });
 }
 
+// Gives back to its region's face patch every face that the flood labelled with the face
+// patch of another region and that touches its own face patch, directly or through such
+// faces. A face patch lies inside its region (its offset curves run into the region, its
+// crease and border curves on the region's boundary), so such a face is a leak: the flood
+// of the other face patch reached it through a gap in the curves between them (a piece
+// that the cut could not insert, or curves that end a face apart where they should
+// meet). Left there, it takes over part of its own face patch, or severs it, and
+// keep_cells_connected() would then give the severed part to a neighbour.
+// `label` is a read-write map from faces to 32-bit cells, `source` as for
+// label_unreached_faces(); nothing is done without the graph's region of every face.
+template <class TriangleMesh, class FT, class LabelMap, class SourceMap>
+void return_faces_to_their_face_patch(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& graph,
+                                      const Patch_layout<TriangleMesh, FT>& layout, LabelMap label, SourceMap source)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::face_descriptor face_descriptor;
+  const std::size_t none = Patch_layout<TriangleMesh, FT>::none;
+  std::vector<std::size_t> face_patch_of_region(graph.regions.size(), none);
+  for(std::size_t i = 0; i < layout.cells.size(); ++i)
+    if(layout.cells[i].type == Cell_type::FACE_PATCH && layout.cells[i].source < face_patch_of_region.size())
+      face_patch_of_region[layout.cells[i].source] = i;
+  // the face patch of the region of f, none if unknown
+  auto own_face_patch = [&](face_descriptor f) {
+    const std::size_t src = std::size_t(get(source, f));
+    if(src >= graph.face_regions.size() || graph.face_regions[src] >= face_patch_of_region.size()) return none;
+    return face_patch_of_region[graph.face_regions[src]];
+  };
+  // in the face patch of another region than its own
+  auto misplaced = [&](face_descriptor f) {
+    const std::size_t cell = get(label, f), own = own_face_patch(f);
+    return cell < layout.cells.size() && layout.cells[cell].type == Cell_type::FACE_PATCH && own != none && own != cell;
+  };
+  std::vector<face_descriptor> misplaced_faces;
+  for(face_descriptor f : faces(tm)) if(misplaced(f)) misplaced_faces.push_back(f);
+  if(misplaced_faces.empty()) return; // the usual case: no leak
+  // from the misplaced faces beside their own face patch, through the misplaced faces of
+  // the same region
+  std::deque<face_descriptor> queue;
+  auto give_back_if_beside = [&](face_descriptor g, face_descriptor f) {
+    if(g == GT::null_face() || f == GT::null_face() || !misplaced(g) || get(label, f) != own_face_patch(g)) return;
+    put(label, g, std::uint32_t(own_face_patch(g)));
+    queue.push_back(g);
+  };
+  for(face_descriptor g : misplaced_faces)
+    for(auto h : halfedges_around_face(halfedge(g, tm), tm)) give_back_if_beside(g, face(opposite(h, tm), tm));
+  while(!queue.empty())
+  {
+    const face_descriptor f = queue.front();
+    queue.pop_front();
+    for(auto h : halfedges_around_face(halfedge(f, tm), tm)) give_back_if_beside(face(opposite(h, tm), tm), f);
+  }
+}
+
 // Keeps the largest connected piece of every cell; the other pieces (slivers left where
 // curves meet at a sharp angle or where a snap moved a crossing) join the neighbouring
 // cell they share most edges with. `label` maps faces to cells.
@@ -427,6 +480,7 @@ void label_faces(const TriangleMesh& tm, const Feature_graph<TriangleMesh>& grap
   }
   // faces no curve bounds (a component with no layout curve)
   label_unreached_faces(tm, graph, layout, boost::make_iterator_property_map(label.begin(), fim), fim, across);
+  return_faces_to_their_face_patch(tm, graph, layout, boost::make_iterator_property_map(label.begin(), fim), fim);
   auto label_of = [&](face_descriptor f) -> std::uint32_t& { return label[get(fim, f)]; };
   keep_cells_connected(tm, label_of);
   for(face_descriptor f : faces(tm))
@@ -452,7 +506,10 @@ piece in the face, and takes the cell of most samples. Each curve knows its two 
 face patch from its node patch), so no cell is guessed. Crease curves lie on mesh edges
 and split no face: the flood never crosses a crease of the graph, so that the faces on
 its two sides take the cells the other curves give them, or, enclosed by creases only
-(a face of a box without fillets), the face patch of their region.
+(a face of a box without fillets), the face patch of their region. A face patch lies
+inside its region: faces of a region that the flood gave to the face patch of another
+(through a gap between curves that should meet) go back to their region's face patch
+where they touch it.
 
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam FacePatchMap a model of `WritablePropertyMap` from faces to `std::size_t` (the index of the cell in `layout.cells`)

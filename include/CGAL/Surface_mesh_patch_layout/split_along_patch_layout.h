@@ -54,9 +54,11 @@ the cut mesh covers exactly the input surface.
 Faces are then labelled by flooding from the inserted curves, whose two sides are known
 cells (an offset curve separates its face patch from its fillet, a node curve its fillet
 or face patch from its node patch); the faces of a mesh component that no curve crosses
-take the face patch of the region of their initial faces. Last, the smaller pieces of a
-cell that the cut left in several (slivers where curves meet at a sharp angle) join the
-neighbouring cell they share most edges with.
+take the face patch of the region of their initial faces. A face patch lies inside its
+region: faces of a region that the flood gave to the face patch of another (through a
+gap between curves that should meet) go back to their region's face patch where they
+touch it. Last, the smaller pieces of a cell that the cut left in several (slivers where
+curves meet at a sharp angle) join the neighbouring cell they share most edges with.
 
 \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`
 \tparam FacePatchMap, FaceTypeMap, FaceSourceMap models of `WritablePropertyMap` from faces
@@ -416,6 +418,7 @@ std::size_t split_along_patch_layout(TriangleMesh& tm, const Feature_graph<Trian
   }
   // faces of a mesh component that no curve crosses
   label_unreached_faces(tm, graph, layout, label_map, origin_map);
+  return_faces_to_their_face_patch(tm, graph, layout, label_map, origin_map);
   struct Label_ref
   {
     decltype(label_map)* map;
