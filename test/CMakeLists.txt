@@ -17,6 +17,18 @@ add_executable(smpl_tests
   test_cell_geometry.cpp
   test_tool_input.cpp)
 # test_tool_input.cpp: the patch_layout tool's reading and repair
+# Built as two unity translation units of about equal compile time, one per core of the
+# CI machine: each parses the headers and instantiates the pipeline's templates once for
+# all its files instead of once per file. The files of a group are one unit, so their
+# anonymous namespaces are one: two files of a group must not define the same name at
+# file scope. A new file goes into either group (or a third one), under that rule.
+set_target_properties(smpl_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(test_principal_curvatures.cpp test_feature_graph.cpp test_straightest_geodesic.cpp
+  test_patch_layout.cpp test_unusual_input.cpp test_polyhedron.cpp test_tool_input.cpp
+  PROPERTIES UNITY_GROUP smpl_tests_a)
+set_source_files_properties(test_smooth_feature_curves.cpp test_split_along_patch_layout.cpp test_detect_creases.cpp
+  test_creases_in_layout.cpp test_refine_tessellation.cpp test_cell_geometry.cpp
+  PROPERTIES UNITY_GROUP smpl_tests_b)
 target_include_directories(smpl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples/patch_layout)
 target_link_libraries(smpl_tests PRIVATE CGAL::Surface_mesh_patch_layout GTest::gtest GTest::gtest_main)
 target_compile_definitions(smpl_tests PRIVATE SMPL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -3,6 +3,7 @@
 
 #include "analytic_surfaces.h"
 
+#include <CGAL/Surface_mesh_patch_layout/internal/feature_polyline.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/straightest_geodesic.h>
 
 #include "aabb_compat.h"
@@ -45,11 +46,7 @@ Mesh plane(std::size_t n, double jitter, unsigned seed)
   return m;
 }
 
-double distance_to_line(const Vec3& p, const Vec3& a, const Vec3& dir)
-{
-  const Vec3 q = p - a;
-  return PL::internal::norm(q - dir * PL::internal::dot(q, dir));
-}
+using PL::internal::distance_to_line;
 
 } // namespace
 
