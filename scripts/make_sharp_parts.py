@@ -116,6 +116,22 @@ def graded_pad_plate(r):
     cadgen.fillet(v, cadgen.curves_where(v, lambda P: top(P) or upright(P)), r)
 
 
+def hinge_plate(R, r):
+    """A plate 4 x 3 x 0.5 with a knuckle along its edge y = 3: a cylinder of radius R about
+    the line y = 3, z = 0.25, the plate's mid-plane, over the plate's length, so that it
+    turns far more than half a turn between the plate's top and bottom; the two lines where
+    the plate meets it filleted with r, every other edge sharp."""
+    occ = gmsh.model.occ
+    plate = occ.addBox(0, 0, 0, 4, 3, 0.5)
+    knuckle = occ.addCylinder(0, 3, 0.25, 4, 0, 0, R)
+    out, _ = occ.fuse([(3, plate)], [(3, knuckle)])
+    occ.synchronize()
+    v = out[0][1]
+    y = 3 - np.sqrt(R * R - 0.25 * 0.25)
+    along = lambda P: np.ptp(P[:, 1]) < EPS and np.ptp(P[:, 2]) < EPS and abs(P[0, 1] - y) < 1e-4
+    cadgen.fillet(v, cadgen.curves_where(v, along), r)
+
+
 # the mesh size from the curvature: 16 elements per turn, down to any size
 GRADED = {"Mesh.MeshSizeFromCurvature": 16, "Mesh.MeshSizeMin": 0, "Mesh.MeshSizeExtendFromBoundary": 0}
 
@@ -136,6 +152,9 @@ PARTS = [
      {"variant": "noisy", "noise": 0.05 * 0.05}),
     ("rounded_rectangle_plate_coarse", lambda: rounded_rectangle_plate(5, 3, 1.0, 0.8, 0.2), 0.1, 0.2, {"variant": "coarse"}),
     ("small_rounded_rectangle_plate", lambda: rounded_rectangle_plate(3, 2, 0.6, 0.5, 0.12), 0.04, 0.12, {}),
+    ("hinge_plate", lambda: hinge_plate(0.6, 0.25), 0.05, 0.25, {}),
+    ("hinge_plate_noisy", lambda: hinge_plate(0.6, 0.25), 0.05, 0.25, {"variant": "noisy", "noise": 0.05 * 0.05}),
+    ("hinge_plate_coarse", lambda: hinge_plate(0.6, 0.25), 0.1, 0.25, {"variant": "coarse"}),
     ("graded_pad_plate", lambda: graded_pad_plate(0.04), 0.3, 0.04, {"variant": "graded", "mesh_options": GRADED}),
 ]
 

@@ -239,7 +239,10 @@ TEST(CreasesInLayout, RoundedEndsAreFacesThatMeetTheSidesAtTangentSeams)
   // of radius 0.3 at each end, the top outline filleted (radius 0.15), the bottom outline
   // and the hole rims sharp. Each end turns half a turn: a face of the part, not a blend
   // between the sides, and nothing lies between it and a side but a tangent seam (the
-  // vertical B-rep edges at x = 0 and x = 2, y = +-0.8, below the fillet).
+  // vertical B-rep edges at x = 0 and x = 2, y = +-0.8, below the fillet). The holes
+  // (curvature 1/0.3) are only 2 times less curved than the fillets, too little to tell a
+  // wall from a blend by curvature, but they turn a full turn, which no blend does: they
+  // are faces of their own too.
   const cad::Part p = cad::load("small_obround_plate");
   const cad::Pipeline_run r = cad::layout_of(p.mesh);
   EXPECT_TRUE(cycles_close(r.layout));
@@ -272,12 +275,30 @@ TEST(CreasesInLayout, RoundedEndsAreFacesThatMeetTheSidesAtTangentSeams)
     seams += on_seam && z_min < 1.5 * h && z_max > 0.35 - 1.5 * h && z_max < 0.5 - 0.15 * (1 - std::sqrt(0.5)) + h;
   }
   EXPECT_EQ(seams, 4u);
-  EXPECT_EQ(r.graph.curved_walls, 2u);
+  EXPECT_EQ(r.graph.curved_walls, 4u);
   // every surface matched one to one, labelled and cut along the layout: the faces (the
   // planes, the two ends, the two holes) and the fillets, which meet along the seams'
   // continuation with no node patch between them
   EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
-  expect_every_surface_matched(p, r, 0.97);
+  expect_every_surface_matched(p, r, 0.99);
+}
+
+TEST(CreasesInLayout, KnuckleThatTurnsPastHalfATurnIsAFace)
+{
+  // make_sharp_parts.py hinge_plate: a plate 4 x 3 x 0.5 with a knuckle along its edge
+  // y = 3, a cylinder of radius 0.6 about the plate's mid-plane, joined to the plate's top
+  // and bottom by fillets of radius 0.25 (2.4 times as curved as the knuckle, too little
+  // to tell a wall from a blend by curvature); every other edge sharp. The knuckle turns
+  // about 290 degrees between its fillets, more than any blend between two faces: it is a
+  // face, and the fillets join it to the plate.
+  const cad::Part p = cad::load("hinge_plate");
+  const cad::Pipeline_run r = cad::layout_of(p.mesh);
+  EXPECT_TRUE(cycles_close(r.layout));
+  EXPECT_EQ(r.graph.curved_walls, 1u);
+  EXPECT_EQ(r.cells(PL::Cell_type::FILLET), std::size_t(p.count(cad::FILLET)));
+  EXPECT_EQ(r.cells(PL::Cell_type::NODE_PATCH), 0u);
+  expect_every_surface_matched(p, r, 0.99);
+  EXPECT_GE(labelled_score(p, r).blend_f1, 0.95);
 }
 
 TEST(CreasesInLayout, QuarterRoundCornersWithFilletsOfTheirOwnAreFaces)

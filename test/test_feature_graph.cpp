@@ -10,6 +10,7 @@
 #include <CGAL/Surface_mesh_patch_layout/compute_feature_graph.h>
 #include <CGAL/Surface_mesh_patch_layout/detect_creases.h>
 #include <CGAL/Surface_mesh_patch_layout/initial_regions.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/curved_walls.h>
 #include <CGAL/Surface_mesh_patch_layout/region_growing.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -282,6 +283,39 @@ TEST(FeatureGraph, CurvedWallOfAHoleIsARegionOfItsOwn)
   const Graph off = PL::compute_feature_graph(p.mesh, boost::make_iterator_property_map(region.begin(), get(boost::face_index, p.mesh)),
                                               CGAL::parameters::detect_curved_walls(false));
   EXPECT_EQ(off.regions.size(), p.count(cad::PLANE));
+}
+
+TEST(FeatureGraph, StripTurnIsTheAngleItsNormalsSweepAboutTheAxis)
+{
+  // unit normals of a cylinder about `axis` over an arc of `degrees`, equal areas; and of a
+  // torus quarter (a fillet round a hole's rim: from the hole's wall to the plate's top)
+  namespace I = PL::internal;
+  const I::Vec3 axis = I::normalized(I::Vec3(1, 2, 3)), u = I::normalized(I::cross(axis, I::Vec3(0, 0, 1))), v = I::cross(axis, u);
+  auto strip_turn_deg = [&](double degrees, bool torus) {
+    std::vector<I::Vec3f> normal;
+    std::vector<float> area;
+    std::vector<std::size_t> members;
+    for(int i = 0; i < 360; ++i)
+      for(int j = 0; j < (torus ? 10 : 1); ++j)
+      {
+        const double t = (i + 0.5) / 360 * degrees * M_PI / 180, up = torus ? (j + 0.5) / 10 * M_PI / 2 : 0;
+        const I::Vec3 n = (u * std::cos(t) + v * std::sin(t)) * std::cos(up) + axis * std::sin(up);
+        members.push_back(normal.size());
+        normal.push_back(I::Vec3f(n));
+        area.push_back(1.f);
+      }
+    return I::strip_turn(members, normal, area) * 180 / M_PI;
+  };
+  // between the 1st and the 99th percentile: 98 % of the arc
+  EXPECT_NEAR(strip_turn_deg(90, false), 0.98 * 90, 0.5);
+  EXPECT_NEAR(strip_turn_deg(200, false), 0.98 * 200, 0.5);
+  EXPECT_NEAR(strip_turn_deg(360, false), 0.98 * 360, 1);
+  // a half turn (a full round between parallel faces) is not past half a turn and the
+  // margin; 200 degrees is
+  EXPECT_LT(strip_turn_deg(180, false) * M_PI / 180, M_PI + I::wall_past_half_turn_margin);
+  EXPECT_GT(strip_turn_deg(200, false) * M_PI / 180, M_PI + I::wall_past_half_turn_margin);
+  // a torus is no cylinder: its normals leave the plane across any axis
+  EXPECT_EQ(strip_turn_deg(360, true), 0.);
 }
 
 TEST(FeatureGraph, ScaleInvariant)

@@ -199,8 +199,9 @@ fillets on either side then meet along a seam with no node patch between them.
   \cgalParamNEnd
   \cgalParamNBegin{detect_curved_walls}
     \cgalParamDescription{whether cylinders much less curved than the blends that turn at least 150 degrees, or
-      less where fillets of their own or creases bound them, are initial regions (see `detect_initial_regions()`),
-      and the tangent seams beside them creases}
+      less where fillets of their own or creases bound them, and cylinders that turn more than half a turn however
+      curved the blends are, are initial regions (see `detect_initial_regions()`), and the tangent seams beside them
+      creases}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

@@ -365,6 +365,16 @@ arc length, and their arc length), and that the blends are at least 2.5 times as
 wall's median with the blends'). A fillet turns less: a quarter turn between
 perpendicular faces, 150 degrees only between faces at 30 degrees.
 
+A wall that turns by more than half a turn and 10 degrees is a face however curved the
+blends are (a hole whose rims are filleted with a radius less than 2.5 times smaller, a
+knuckle of a hinge): a blend is tangent to the two faces it joins and turns by the angle
+between their normals, at most half a turn. This turn is measured on the wall and on the
+less curved faces at or above `tau` it runs on into (where the curvature estimate varies
+along the turn, the band above cuts the wall short), between the 1st and the 99th area
+percentiles of the angles of their normals about the axis, and only where the normals lie
+within about 13 degrees of the plane perpendicular to it (second moment along the axis at
+most 5 % of the whole): not on a torus, such as a fillet round a hole's rim.
+
 A strip that turns less (but at least 20 degrees) is a wall all the same where what lies
 around it is not what lies around a fillet, which is tangent to its two faces along its
 sides and ends in blends of about its own curvature, in creases or at the border: where
@@ -378,7 +388,8 @@ no wall.
 What the geometry alone leaves open, and what this decides: a plate's rounded end as
 thick as twice its radius is also a fillet between the plate's top and bottom faces, a
 half turn; it is a wall here, as CAD systems model it, a face of the outline, when the
-blends are 2.5 times more curved; otherwise it is a blend. A quarter-round corner of an
+blends are 2.5 times more curved; otherwise it is a blend (the margin of 10 degrees above
+half a turn keeps it one). A quarter-round corner of an
 outline whose top edge is filleted with a radius 2.5 times smaller is a wall too (a face
 of the outline, with the fillet running along its arc), though a B-rep kernel makes the
 same surface when it fillets a vertical edge first and the top edges after (a fillet, and

@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Curved walls: cylinders of a part that are faces of their own rather than blends (the
-// wall of a round hole or of a boss, the side of a disc, a plate's rounded end). Their curvature lies between
-// the planes' and the blends', above any flatness threshold that keeps the blends'
-// blurred edges out of the planes; step 2 makes each an initial region of its own.
+// wall of a round hole or of a boss, the side of a disc, a plate's rounded end, a hinge's
+// knuckle). Their curvature lies between the planes' and the blends', above any flatness
+// threshold that keeps the blends' blurred edges out of the planes; step 2 makes each an
+// initial region of its own.
 
 #ifndef CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_CURVED_WALLS_H
 #define CGAL_SURFACE_MESH_PATCH_LAYOUT_INTERNAL_CURVED_WALLS_H
@@ -12,9 +13,11 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/curvature_classes.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/face_adjacency.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/principal_frame.h>
+#include <CGAL/Surface_mesh_patch_layout/internal/surface_fits.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/vec3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <utility>
@@ -52,6 +55,18 @@ constexpr double wall_height_edges = 2, noisy_wall_height_edges = 4;
 // the wall's faces with that of the blends) for the wall to be told from a blend of a
 // large radius.
 constexpr double wall_blend_separation = 2.5;
+// ... unless the strip turns by more than half a turn and this margin (radians) about
+// its axis. A blend is tangent to the two faces it joins, so it turns by the angle between
+// their normals, at most half a turn (a full round between parallel faces); what turns
+// further is a face, however curved the blends beside it. The margin covers the
+// overshoot of a half cylinder's measured turn (a few degrees, from the blur of the faces
+// on either side of it), so that a half-round end stays as ambiguous as it is.
+constexpr double wall_past_half_turn_margin = M_PI / 18;
+// A strip is a cylinder, for the test above, where the second moment of its normals along
+// its axis is at most this share of the whole: normals within about 13 degrees (RMS) of
+// the plane perpendicular to the axis. A torus (a fillet round a hole's rim, which turns
+// a full turn about the hole's axis) or a sphere spreads its normals over much more.
+constexpr double wall_axis_spread = 0.05;
 
 // The angle a cylindrical strip turns about its axis, from the length m of the
 // area-weighted mean of its unit normals (as a share of its area): sin(t/2)/(t/2) = m for
@@ -67,6 +82,60 @@ inline double cylinder_turn_angle(double m)
     (std::sin(x) / x > m ? lo : hi) = t;
   }
   return 0.5 * (lo + hi);
+}
+
+// The frame of a cylindrical strip of faces (face indices `members`, with unit normals
+// `normal` and areas `area` by face index): its axis, along which its normals have their
+// least second moment (they lie in the plane perpendicular to it), the share `spread` of
+// that moment along the axis, and the angle of a normal about the axis from the strip's
+// mean normal, in (-pi, pi].
+struct Strip_frame
+{
+  Vec3 axis, e1, e2;
+  double spread = 1;
+  double turn_of(const Vec3& n) const { return std::atan2(dot(n, e2), dot(n, e1)); }
+};
+
+inline Strip_frame strip_frame(const std::vector<std::size_t>& members, const std::vector<Vec3f>& normal,
+                               const std::vector<float>& area)
+{
+  std::vector<Vec3> n;
+  std::vector<double> w;
+  n.reserve(members.size());
+  w.reserve(members.size());
+  Vec3 mean;
+  for(const std::size_t i : members)
+  {
+    n.push_back(Vec3(normal[i]));
+    w.push_back(area[i]);
+    mean += n.back() * w.back();
+  }
+  std::array<double, 3> values;
+  std::array<Vec3, 3> vectors;
+  moment_eigenvectors(n, w, Vec3(), values, vectors);
+  Strip_frame frame;
+  frame.axis = normalized(vectors[0]);
+  const double total = values[0] + values[1] + values[2];
+  frame.spread = total > 0 ? values[0] / total : 1;
+  // where the mean lies on the axis (none across it), any direction across the axis serves
+  const Vec3 across = mean - frame.axis * dot(mean, frame.axis);
+  frame.e1 = norm(across) > 0 ? normalized(across) : normalized(vectors[2]);
+  frame.e2 = cross(frame.axis, frame.e1);
+  return frame;
+}
+
+// The angle a cylindrical strip turns about its axis, from the angles of its normals
+// (between their 1st and 99th area percentiles, so that a few stray faces do not count),
+// or 0 if its normals are not those of a cylinder (see wall_axis_spread).
+inline double strip_turn(const std::vector<std::size_t>& members, const std::vector<Vec3f>& normal,
+                         const std::vector<float>& area)
+{
+  const Strip_frame frame = strip_frame(members, normal, area);
+  if(!(frame.spread <= wall_axis_spread)) return 0;
+  std::vector<std::pair<double, double>> angle; // (angle about the axis, area)
+  angle.reserve(members.size());
+  for(const std::size_t i : members) angle.emplace_back(frame.turn_of(Vec3(normal[i])), area[i]);
+  return weighted_quantile(angle, 0.99) - weighted_quantile(angle, 0.01);
 }
 
 struct Curved_walls
@@ -93,7 +162,8 @@ inline double wall_curvature_cap(const std::vector<Face_k>& curv, const std::vec
 // noisy_wall_curvature_band on a noisy mesh) that are high enough and turn at least
 // wall_min_turn about their axis, or less where `is_partial_wall(faces, normal, area,
 // median |k_max|)` says that they are faces all the same, each one clearly less curved
-// than the other curved faces (the blends). `cap` is wall_curvature_cap(); `normal` holds
+// than the other curved faces (the blends), or turning past half a turn (see
+// wall_past_half_turn_margin). `cap` is wall_curvature_cap(); `normal` holds
 // the unit normal of every face with |k_max| in [tau, cap), by face index.
 template <class PartialWallTest>
 Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std::vector<float>& area,
@@ -166,12 +236,31 @@ Curved_walls find_curved_walls(const std::vector<Face_k>& curv, const std::vecto
     if(!in_candidate[i] && abs_k(i) >= wall_k) blends.emplace_back(abs_k(i), area[i]);
   if(blends.empty()) return out;
   const double blend_k = weighted_quantile(blends, 0.5);
-  std::vector<char> in_wall(n, 0);
+  std::vector<char> in_wall(n, 0), in_strip(n, 0);
+  // Whether the candidate members[begin, end) turns past half a turn: measured on it and
+  // on the faces less curved than it that it runs on into (outside every candidate, at or
+  // above tau: the blur into the faces beside it, which the band of curvatures cuts off
+  // where the estimate varies along a turn).
+  auto turns_past_half = [&](std::size_t begin, std::size_t end) {
+    const double k0 = abs_k(members[begin]); // the seed, its least curved face
+    strip.assign(members.begin() + std::ptrdiff_t(begin), members.begin() + std::ptrdiff_t(end));
+    for(const std::size_t i : strip) in_strip[i] = 1;
+    for(std::size_t s = 0; s < strip.size(); ++s)
+      for(const Face_adjacency::Index j : adjacency[strip[s]])
+        if(j != Face_adjacency::none && !in_strip[j] && !in_candidate[j] && abs_k(j) >= tau && abs_k(j) < k0)
+        {
+          in_strip[j] = 1;
+          strip.push_back(j);
+        }
+    for(const std::size_t i : strip) in_strip[i] = 0;
+    return strip_turn(strip, normal, area) > M_PI + wall_past_half_turn_margin;
+  };
   for(std::size_t c = 0, begin = 0; c < candidate_end.size(); begin = candidate_end[c++])
   {
     wall.clear();
     for(std::size_t m = begin; m < candidate_end[c]; ++m) wall.emplace_back(abs_k(members[m]), area[members[m]]);
-    if(!(blend_k >= wall_blend_separation * weighted_quantile(wall, 0.5))) continue;
+    if(!(blend_k >= wall_blend_separation * weighted_quantile(wall, 0.5)) && !turns_past_half(begin, candidate_end[c]))
+      continue;
     ++out.count;
     for(std::size_t m = begin; m < candidate_end[c]; ++m) in_wall[members[m]] = 1;
   }

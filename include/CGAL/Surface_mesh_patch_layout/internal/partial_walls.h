@@ -67,15 +67,13 @@ public:
   {
     if(face_of_.empty()) index_faces();
     for(std::size_t i : members) member_[i] = 1;
-    const Vec3 axis = strip_axis(members, normal, area);
+    const Strip_frame frame = strip_frame(members, normal, area);
+    const Vec3& axis = frame.axis;
     // Where a boundary edge lies: on an arc (near either end of the strip along its axis)
     // or on a side (near either end of its turn), whichever is nearer in length on the
     // surface (the position, not the edge's direction: a boundary zigzags between mesh
     // edges). The turn of a face is the angle of its normal about the axis from the mean's.
-    Vec3 mean;
-    for(std::size_t i : members) mean += Vec3(normal[i]) * double(area[i]);
-    const Vec3 e1 = normalized(mean - axis * dot(mean, axis)), e2 = cross(axis, e1);
-    auto turn_of = [&](std::size_t i) { const Vec3 n(normal[i]); return std::atan2(dot(n, e2), dot(n, e1)); };
+    auto turn_of = [&](std::size_t i) { return frame.turn_of(Vec3(normal[i])); };
     double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min, a_min = t_min, a_max = -t_min;
     for(std::size_t i : members)
     {
@@ -157,21 +155,6 @@ private:
         if(b != Face_adjacency::none) k = (std::max)(k, double(std::abs(curv_[b].k_max)));
     }
     return k;
-  }
-
-  // The axis of a cylindrical strip: its normals lie in the plane perpendicular to it, the
-  // direction of least second moment of the area-weighted normals.
-  static Vec3 strip_axis(const std::vector<std::size_t>& members, const std::vector<Vec3f>& normal, const std::vector<float>& area)
-  {
-    std::vector<Vec3> n;
-    std::vector<double> w;
-    n.reserve(members.size());
-    w.reserve(members.size());
-    for(std::size_t i : members) { n.push_back(Vec3(normal[i])); w.push_back(area[i]); }
-    std::array<double, 3> values;
-    std::array<Vec3, 3> vectors;
-    moment_eigenvectors(n, w, Vec3(), values, vectors);
-    return normalized(vectors[0]);
   }
 
   const TriangleMesh& tm_;
