@@ -40,6 +40,19 @@ struct Curve_piece
   std::size_t left, right;
 };
 
+// The face patch of each region of the graph, by region index (`none` for a region
+// without one).
+template <class TriangleMesh, class FT>
+std::vector<std::size_t> face_patch_of_each_region(const Feature_graph<TriangleMesh>& graph,
+                                                   const Patch_layout<TriangleMesh, FT>& layout)
+{
+  std::vector<std::size_t> face_patch(graph.regions.size(), Patch_layout<TriangleMesh, FT>::none);
+  for(std::size_t i = 0; i < layout.cells.size(); ++i)
+    if(layout.cells[i].type == Cell_type::FACE_PATCH && layout.cells[i].source < face_patch.size())
+      face_patch[layout.cells[i].source] = i;
+  return face_patch;
+}
+
 // The cells on the left and on the right of each curve of the layout (in the direction of
 // its vertices, seen from the side of the face normals): an offset curve has its face
 // patch away from the feature curve and its fillet towards it; a node curve has its node
@@ -63,12 +76,13 @@ std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh&
     return P(source(h, tm)) * CGAL::to_double(l.second[0]) + P(target(h, tm)) * CGAL::to_double(l.second[1]) +
            P(target(next(h, tm), tm)) * CGAL::to_double(l.second[2]);
   };
-  std::map<std::size_t, std::size_t> face_patch_of_region, fillet_of_edge, node_patch_of_node;
+  const std::vector<std::size_t> face_patch_of_region = face_patch_of_each_region(graph, layout);
+  std::map<std::size_t, std::size_t> fillet_of_edge, node_patch_of_node;
   for(std::size_t i = 0; i < layout.cells.size(); ++i)
   {
     const auto& c = layout.cells[i];
-    if(c.type == Cell_type::FACE_PATCH) face_patch_of_region[c.source] = i;
-    else if(c.type == Cell_type::FILLET) fillet_of_edge[c.source] = i;
+    if(c.type == Cell_type::FACE_PATCH) continue;
+    if(c.type == Cell_type::FILLET) fillet_of_edge[c.source] = i;
     else
     {
       node_patch_of_node[c.source] = i;
@@ -80,6 +94,7 @@ std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh&
     auto it = m.find(k);
     return it == m.end() ? none : it->second;
   };
+  auto face_patch_of = [&](std::size_t region) { return region < face_patch_of_region.size() ? face_patch_of_region[region] : none; };
   std::vector<std::pair<std::size_t, std::size_t>> sides(layout.curves.size(), std::make_pair(none, none));
   for(std::size_t ci = 0; ci < layout.curves.size(); ++ci)
   {
@@ -88,13 +103,13 @@ std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh&
     switch(c.type)
     {
       case Layout_curve_type::OFFSET:
-        left = find(face_patch_of_region, c.region);
+        left = face_patch_of(c.region);
         right = find(fillet_of_edge, c.edge);
         if(c.side == 1) std::swap(left, right);
         break;
       case Layout_curve_type::BORDER:
       case Layout_curve_type::CREASE:
-        left = c.fillet != none ? find(fillet_of_edge, c.fillet) : find(face_patch_of_region, c.region);
+        left = c.fillet != none ? find(fillet_of_edge, c.fillet) : face_patch_of(c.region);
         break;
       case Layout_curve_type::NODE:
         if(c.fillet != none) // a seam between two fillets
@@ -108,7 +123,7 @@ std::vector<std::pair<std::size_t, std::size_t>> curve_sides(const TriangleMesh&
         else if(!c.locations.empty())
         {
           // it closes off a face patch; the node lies on the other side
-          right = find(face_patch_of_region, c.region);
+          right = face_patch_of(c.region);
           const auto& mid_l = c.locations[c.locations.size() / 2];
           const Vec3 a = point(c.locations.front()), b = point(c.locations.back()), mid = point(mid_l);
           const auto h = halfedge(mid_l.first, tm);
@@ -142,9 +157,7 @@ void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleM
   for(face_descriptor f : faces(tm)) if(get(label, f) == unlabelled) { any = true; break; }
   if(!any) return; // the usual case: the flood reached every face
 
-  std::map<std::size_t, std::size_t> face_patch_of_region;
-  for(std::size_t i = 0; i < layout.cells.size(); ++i)
-    if(layout.cells[i].type == Cell_type::FACE_PATCH) face_patch_of_region[layout.cells[i].source] = i;
+  const std::vector<std::size_t> face_patch_of_region = face_patch_of_each_region(graph, layout);
   // the region of the initial faces, by source face (the initial faces are faces of the
   // graph's mesh; a face split by a cut keeps its descriptor for one of its pieces)
   std::size_t sources = 0;
@@ -179,12 +192,7 @@ void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleM
         stack.push_back(g);
       }
     }
-    std::size_t cell = none;
-    if(r != none)
-    {
-      auto it = face_patch_of_region.find(r);
-      if(it != face_patch_of_region.end()) cell = it->second;
-    }
+    std::size_t cell = r < face_patch_of_region.size() ? face_patch_of_region[r] : none;
     if(cell == none) // enclosed by faces that are labelled: the most common cell around it
     {
       std::map<std::size_t, int> around;
@@ -198,8 +206,8 @@ void label_unreached_faces(const TriangleMesh& tm, const Feature_graph<TriangleM
       for(const auto& a : around) if(a.second > most) { most = a.second; cell = a.first; }
     }
     if(cell == none) // no flat face at all: the face patch of the first region without cells
-      for(const auto& fp : face_patch_of_region)
-        if(layout.cells[fp.second].boundary.empty()) { cell = fp.second; break; }
+      for(const std::size_t fp : face_patch_of_region)
+        if(fp != none && layout.cells[fp].boundary.empty()) { cell = fp; break; }
     for(face_descriptor g : component) put(label, g, cell == none ? unlabelled : std::uint32_t(cell));
   }
 }
@@ -230,10 +238,7 @@ void return_faces_to_their_face_patch(const TriangleMesh& tm, const Feature_grap
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::face_descriptor face_descriptor;
   const std::size_t none = Patch_layout<TriangleMesh, FT>::none;
-  std::vector<std::size_t> face_patch_of_region(graph.regions.size(), none);
-  for(std::size_t i = 0; i < layout.cells.size(); ++i)
-    if(layout.cells[i].type == Cell_type::FACE_PATCH && layout.cells[i].source < face_patch_of_region.size())
-      face_patch_of_region[layout.cells[i].source] = i;
+  const std::vector<std::size_t> face_patch_of_region = face_patch_of_each_region(graph, layout);
   // the face patch of the region of f, none if unknown
   auto own_face_patch = [&](face_descriptor f) {
     const std::size_t src = std::size_t(get(source, f));
