@@ -196,6 +196,9 @@ PARTS = {
     # fillets of three radii: at each corner the faces' corners lie at different places
     # along a fillet, and the node blend reaches along it to the further one
     "mixed_radii_box": (box_part(4, 3, 0.8, [0.1, 0.2, 0.15]), 0.05, {}),
+    # fillets of radius 0.3 whose ends lie on fillets of 0.12, 2.5 times as curved: the
+    # direction a curve follows must be taken on its own fillet, not at its ends
+    "mixed_radii_bracket": (bracket_part([0.3, 0.12]), 0.08, {}),
     # noise of 8 % of an edge on fillets four edges wide: the curvature of single vertices
     # in a node blend dips below the flat threshold
     "small_slot_noisy": (slot_part(0.2), 0.05, {"noise": 0.004}),

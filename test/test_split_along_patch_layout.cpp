@@ -98,6 +98,15 @@ Cut_result cut(const Mesh& input)
   return r;
 }
 
+// score() of the cut `r` of `p`, with its type share and blend F1 recorded in the test's XML.
+scoring::Partition_score recorded_score(const cad::Part& p, const Cut_result& r)
+{
+  const scoring::Partition_score s = score(p, r.mesh, r.source, r.patch, r.type);
+  ::testing::Test::RecordProperty("type_share", std::to_string(s.type_share));
+  ::testing::Test::RecordProperty("blend_f1", std::to_string(s.blend_f1));
+  return s;
+}
+
 } // namespace
 
 TEST(SplitAlongPatchLayout, CoversTheInputExactlyAndKnowsTheSourceFaces)
@@ -250,9 +259,7 @@ TEST_P(CellsOnPart, MatchTheBrepSurfacesOneToOne)
 {
   const cad::Part p = cad::load(GetParam());
   const Cut_result r = cut(p.mesh);
-  const auto s = score(p, r.mesh, r.source, r.patch, r.type);
-  RecordProperty("type_share", std::to_string(s.type_share));
-  RecordProperty("blend_f1", std::to_string(s.blend_f1));
+  const auto s = recorded_score(p, r);
   EXPECT_GE(s.type_share, 0.97);
   EXPECT_GE(s.blend_f1, 0.97);
   EXPECT_EQ(s.matched, s.surfaces);
@@ -291,6 +298,28 @@ TEST(SplitAlongPatchLayout, NodePatchesWhereFilletsOfDifferentRadiiMeet)
   }
 }
 
+// make_parts.py mixed_radii_bracket: an L-bracket whose fillets have radii 0.3 and 0.12 in
+// turn, so that fillets of 0.3 end on fillets 2.5 times as curved. Each feature curve must
+// follow the direction of its own fillet; taken where it ends, on the more curved
+// fillet, that direction runs across it, the curve zigzags from one side of its fillet
+// to the other and the offset curves cross: the fillet is cut into pieces that its faces
+// take (type share 0.939, blend F1 0.953, 11 of the 18 fillets matched at IoU 0.8).
+TEST(SplitAlongPatchLayout, FilletsThatEndOnMoreCurvedFillets)
+{
+  const cad::Part p = cad::load("mixed_radii_bracket");
+  const Cut_result r = cut(p.mesh);
+  const auto s = recorded_score(p, r);
+  EXPECT_GE(s.type_share, 0.96);
+  EXPECT_GE(s.blend_f1, 0.98);
+  std::size_t fillets_matched = 0;
+  for(const auto& b : s.best_iou)
+    if(b.second.first == cad::FILLET && b.second.second > 0.8) ++fillets_matched;
+  // 11 of the 18 before; the two short fillets along the inner corner of the L, between
+  // node blends longer than they are, are not matched at IoU 0.8 (about 0.6)
+  EXPECT_GE(fillets_matched + 2, std::size_t(p.count(cad::FILLET)));
+  EXPECT_TRUE(cells_connected(r.mesh, r.patch));
+}
+
 // holed_plate (hole of radius 0.6 about x = 2, y = 1.5, fillets 0.15): the hole's wall is
 // a face of its own, its rims are fillets between it and the top and bottom faces. The
 // ground truth's rule calls them node blends (a blend is a fillet only between two
@@ -323,8 +352,7 @@ TEST_P(HoleWall, IsAFacePatchAndItsRimsFillets)
   ASSERT_EQ(rims, 2u);
   for(face_descriptor f : p.mesh.faces()) p.brep_class[f] = cls[p.surface[f]];
   const Cut_result r = cut(p.mesh);
-  const auto s = score(p, r.mesh, r.source, r.patch, r.type);
-  RecordProperty("type_share", std::to_string(s.type_share));
+  const auto s = recorded_score(p, r);
   EXPECT_GE(s.type_share, GetParam().second);
   EXPECT_EQ(s.matched, s.surfaces);
   EXPECT_TRUE(cells_connected(r.mesh, r.patch));

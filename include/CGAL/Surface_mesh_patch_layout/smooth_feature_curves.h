@@ -200,10 +200,14 @@ private:
   // The principal direction followed at each vertex: d_min, except where the frames of
   // the faces along the curve swap minimal and maximal directions (near a node, where a
   // crossing fillet's d_max runs along this curve): there the direction that continues
-  // the previous vertex's one, d_max (§3.4, last paragraph). Propagated from the vertex
-  // on the most cylinder-like face (|k_max| - |k_min| largest, which rules out the
-  // saddles and spheres of the nodes, whose d_min need not run along the fillet); signs
-  // made consistent along the curve.
+  // the previous vertex's one, d_max (§3.4, last paragraph). Propagated from an anchor:
+  // the vertex whose face is most cylinder-like (|k_max| - |k_min| largest, which rules
+  // out the saddles and spheres of the nodes, whose d_min need not run along the fillet)
+  // and whose d_min runs along the curve there (weighted by the squared cosine of its
+  // angle to the curve's secant over `field_window` vertices on each side). Without the
+  // second factor the anchor can be an end of the curve that lies on a crossing fillet
+  // more curved than the curve's own: its d_min runs across the curve, and the whole
+  // curve then follows d_max. Signs made consistent along the curve.
   struct Field_along
   {
     std::vector<Vec3> X, normal;
@@ -219,13 +223,24 @@ private:
     f.reliability.resize(n);
     if(n == 0) return f;
     std::vector<Direction_sample> samples(n);
-    std::size_t anchor = 0;
+    std::vector<Vec3> p(n);
     for(std::size_t i = 0; i < n; ++i)
     {
       samples[i] = field_.at(loc[i]);
       f.normal[i] = samples[i].normal;
       f.reliability[i] = samples[i].reliability;
-      if(samples[i].cylindricity > samples[anchor].cylindricity) anchor = i;
+      p[i] = proj_.point(loc[i]);
+    }
+    std::size_t anchor = 0;
+    double best = -1;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const Vec3 secant = closed_ ? p[(i + field_window) % n] - p[(i + n - field_window % n) % n]
+                                  : p[std::min(n - 1, i + field_window)] - p[i >= field_window ? i - field_window : 0];
+      const double length = std::sqrt(dot(secant, secant));
+      const double along = length > 0 ? dot(samples[i].d_min, secant) / length : 1.;
+      const double score = samples[i].cylindricity * along * along;
+      if(score > best) { best = score; anchor = i; }
     }
     f.X[anchor] = samples[anchor].d_min;
     auto follow = [&](std::size_t i, const Vec3& previous) {
@@ -475,7 +490,11 @@ after `number_of_smoothing_steps` steps, when no step decreases it any more, or 
 steps together decreased it by less than a millionth.
 Where the principal frames swap along the curve (near a node, the crossing fillet's
 `d_max` runs along the curve), the curve follows the direction that continues the
-previous one, as the last paragraph of §3.4 says.
+previous one, as the last paragraph of §3.4 says. The direction is carried from the
+vertex whose face is most cylinder-like among those whose `d_min` runs along the curve
+(the largest `|k_max| - |k_min|` times the squared cosine of the angle between `d_min`
+and the curve there), so that a curve whose end lies on a more curved crossing fillet
+still follows its own fillet.
 
 Loops (closed edges) are smoothed as closed curves with no fixed vertex. Border edges
 are left as they are: they are the mesh border.
