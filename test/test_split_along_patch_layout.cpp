@@ -303,7 +303,7 @@ TEST(SplitAlongPatchLayout, NodePatchesWhereFilletsOfDifferentRadiiMeet)
 // follow the direction of its own fillet; taken where it ends, on the more curved
 // fillet, that direction runs across it, the curve zigzags from one side of its fillet
 // to the other and the offset curves cross: the fillet is cut into pieces that its faces
-// take (type share 0.939, blend F1 0.953, 11 of the 18 fillets matched at IoU 0.8).
+// take.
 TEST(SplitAlongPatchLayout, FilletsThatEndOnMoreCurvedFillets)
 {
   const cad::Part p = cad::load("mixed_radii_bracket");
@@ -314,8 +314,8 @@ TEST(SplitAlongPatchLayout, FilletsThatEndOnMoreCurvedFillets)
   std::size_t fillets_matched = 0;
   for(const auto& b : s.best_iou)
     if(b.second.first == cad::FILLET && b.second.second > 0.8) ++fillets_matched;
-  // 11 of the 18 before; the two short fillets along the inner corner of the L, between
-  // node blends longer than they are, are not matched at IoU 0.8 (about 0.6)
+  // the two short fillets along the inner corner of the L, between node blends longer
+  // than they are, need not reach IoU 0.8
   EXPECT_GE(fillets_matched + 2, std::size_t(p.count(cad::FILLET)));
   EXPECT_TRUE(cells_connected(r.mesh, r.patch));
 }
