@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh_patch_layout/principal_curvatures.h>
 #include <CGAL/Surface_mesh_patch_layout/split_along_patch_layout.h>
 
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -412,6 +413,38 @@ TEST(CreasesInLayout, GivenCreasesReplaceTheDetectedOnes)
   EXPECT_EQ(given.graph.number_of_creases(), 12u);
   // and an angle of 180 degrees finds none
   EXPECT_EQ(cad::feature_graph_of(m, CGAL::parameters::sharpness_angle(180)).graph.number_of_creases(), 0u);
+}
+
+TEST(CreasesInLayout, FacesJoinedByABlendOneEdgeLongKeepTheirCreaseBoundaries)
+{
+  // A box with filleted vertical edges and sharp top and bottom outlines, its creases
+  // given but for one mesh edge in the middle of a top edge: the graph has a feature edge
+  // one mesh edge long there, whose two nodes lie an edge apart, and the top face is
+  // bounded otherwise by one crease edge running round it from one node to the other.
+  // The top face keeps its face patch: the crease bounds it, not the short fillet's ends.
+  cad::Part p = cad::load("box_vertical_fillets");
+  Mesh& m = p.mesh;
+  auto crease = m.add_property_map<Mesh::Edge_index, bool>("e:crease", false).first;
+  ASSERT_GT(PL::detect_creases(m, crease), 0u);
+  // the crease edge nearest to the middle of the top edge along x at the least y
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
+  const K::Point_3 middle(0.5 * (box.xmin() + box.xmax()), box.ymin(), box.zmax());
+  Mesh::Edge_index gap;
+  double nearest = std::numeric_limits<double>::infinity();
+  for(Mesh::Edge_index e : m.edges())
+  {
+    const double d = CGAL::squared_distance(CGAL::midpoint(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))), middle);
+    if(crease[e] && d < nearest) { nearest = d; gap = e; }
+  }
+  ASSERT_LT(nearest, 0.01 * CGAL::square(box.xmax() - box.xmin()));
+  crease[gap] = false;
+  const cad::Pipeline_run r = cad::layout_of(m, CGAL::parameters::edge_is_feature_map(crease));
+  EXPECT_EQ(r.graph.regions.size(), p.count(cad::PLANE));
+  EXPECT_EQ(r.cells(PL::Cell_type::FACE_PATCH), p.count(cad::PLANE));
+  EXPECT_TRUE(cycles_close(r.layout));
+  const scoring::Partition_score s = labelled_score(p, r);
+  EXPECT_GE(s.type_share, 0.99);
+  EXPECT_EQ(s.matched, s.surfaces);
 }
 
 class NoCreaseInTheGraph : public ::testing::TestWithParam<const char*> {};

@@ -188,6 +188,10 @@ Border edges (on an open mesh) are kept as border curves of the face patches the
 Where a fillet ends on the border (a single feature edge reaches it at a node), each of
 its sides ends where the border enters the flat part of its region, and the pieces of
 border between those points and the node bound the fillet: no node patch is made there.
+That point is sought on the half (by length) of the border edge at the node's end: where
+a fillet's two nodes lie close together (a fillet one or two mesh edges long, the rest
+of its face's boundary one crease running round from one node to the other), the pieces
+of each end then take no more than their half, and the crease bounds the face patch.
 Where two fillets end on the border side by side, a region between them (two filleted
 edges of a face meeting at a corner above a crease or the border), the two are joined
 along a seam: a node curve from the node on the border to that region's corner, in the

@@ -15,6 +15,7 @@
 #include <CGAL/Surface_mesh_patch_layout/internal/offset_curves.h>
 #include <CGAL/Surface_mesh_patch_layout/internal/offset_nodes.h>
 
+#include <cmath>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -55,7 +56,15 @@ std::vector<typename Context::Layout::Curve> border_curves(const Context& ctx, c
       continue;
     }
     // at each end: the offset node at a fillet's end there, and the vertex of the
-    // region's offset node (the index into vs), where the fillet's piece ends
+    // region's offset node (the index into vs), where the fillet's piece ends. That vertex
+    // is sought on the half of the edge (by length) at that end: where the edge's two nodes
+    // lie close together (the ends of a short fillet between them, the rest of the
+    // region's boundary being one crease or border edge), the vertex nearest to one end's
+    // offset node can lie near the other end, and the fillet's pieces would take the whole
+    // edge from the face patch.
+    std::vector<double> along(vs.size(), 0.); // length of the edge from vs[0]
+    for(std::size_t k = 1; k < vs.size(); ++k) along[k] = along[k - 1] + std::sqrt(squared_distance(ctx.point(vs[k - 1]), ctx.point(vs[k])));
+    const double half = 0.5 * along.back();
     std::size_t split[2] = {0, vs.size() - 1}, fillet[2] = {none, none}, at_node[2] = {none, none}, corner[2] = {none, none};
     for(int end = 0; end < 2; ++end)
     {
@@ -66,7 +75,9 @@ std::vector<typename Context::Layout::Curve> border_curves(const Context& ctx, c
       const Vec3 p = ctx.point(offset_nodes[o->second].location);
       std::size_t best = split[end];
       for(std::size_t k = 0; k < vs.size(); ++k)
-        if(squared_distance(ctx.point(vs[k]), p) < squared_distance(ctx.point(vs[best]), p)) best = k;
+        if((end == 0 ? along[k] <= half : along[k] >= half) &&
+           squared_distance(ctx.point(vs[k]), p) < squared_distance(ctx.point(vs[best]), p))
+          best = k;
       split[end] = best;
       fillet[end] = ctx.fillet_beside_border(n, edge.left_region);
       at_node[end] = it->second;
