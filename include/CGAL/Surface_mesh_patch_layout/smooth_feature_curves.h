@@ -119,7 +119,7 @@ public:
   // The alignment energy sum_e <e, J X_e>^2 / |e| of the curve `loc` (eq. 1 discretized).
   double energy(const std::vector<Face_location>& loc, const std::vector<Vec3>& p) const
   {
-    const Field_along X = field_along(loc);
+    const Field_along X = field_along(loc, p);
     double E = 0;
     for(std::size_t k = 0; k < number_of_segments(p); ++k)
     {
@@ -214,7 +214,8 @@ private:
     std::vector<double> reliability;
   };
 
-  Field_along field_along(const std::vector<Face_location>& loc) const
+  // `p`: the points of `loc`.
+  Field_along field_along(const std::vector<Face_location>& loc, const std::vector<Vec3>& p) const
   {
     const std::size_t n = loc.size();
     Field_along f;
@@ -223,13 +224,11 @@ private:
     f.reliability.resize(n);
     if(n == 0) return f;
     std::vector<Direction_sample> samples(n);
-    std::vector<Vec3> p(n);
     for(std::size_t i = 0; i < n; ++i)
     {
       samples[i] = field_.at(loc[i]);
       f.normal[i] = samples[i].normal;
       f.reliability[i] = samples[i].reliability;
-      p[i] = proj_.point(loc[i]);
     }
     std::size_t anchor = 0;
     double best = -1;
@@ -300,7 +299,7 @@ private:
   // Gradient of the energy with respect to each vertex, the field held fixed.
   std::vector<Vec3> gradient(const std::vector<Face_location>& loc, const std::vector<Vec3>& p) const
   {
-    const Field_along X = field_along(loc);
+    const Field_along X = field_along(loc, p);
     std::vector<Vec3> g(p.size());
     for(std::size_t k = 0; k < number_of_segments(p); ++k)
     {
