@@ -138,6 +138,37 @@ TEST(CellGeometry, CylinderSphereTorusAndConeOfKnownParameters)
   }
 }
 
+TEST(CellGeometry, CylindersAndConesMeshedAsOneStripBetweenTheirRims)
+{
+  // As CAD systems export them: 32 segments round, no vertex between the rims. The
+  // vertices lie on two coaxial circles, which a sphere passes through too.
+  auto strip = [](double r0, double r1, double height) {
+    return grid_mesh(32, 1, true, [&](double u, double v) {
+      const double r = r0 + (r1 - r0) * v, phi = 2 * M_PI * u;
+      return K::Point_3(r * std::cos(phi), r * std::sin(phi), height * v);
+    }, 11);
+  };
+  for(const double height : {1.15, 0.3})
+  {
+    const Geometry g = fit_whole(strip(0.7, 0.7, height));
+    EXPECT_EQ(g.surface, PL::Surface_type::CYLINDER) << "height " << height;
+    EXPECT_NEAR(g.radius, 0.7, 0.007);
+    EXPECT_LT(angle_deg(g.axis, K::Vector_3(0, 0, 1)), 0.2);
+  }
+  for(const double half_angle : {45., 20.})
+  {
+    // its radius grows from 0.55 to 0.7 over the height that makes the half-angle; the
+    // apex is on the axis where the radius would be 0
+    const double height = 0.15 / std::tan(half_angle * M_PI / 180);
+    const Geometry g = fit_whole(strip(0.55, 0.7, height));
+    EXPECT_EQ(g.surface, PL::Surface_type::CONE) << "half-angle " << half_angle;
+    EXPECT_NEAR(g.half_angle * 180 / M_PI, half_angle, 0.5);
+    EXPECT_LT(angle_deg(g.axis, K::Vector_3(0, 0, 1)), 0.5);
+    const double apex_z = -0.55 / std::tan(half_angle * M_PI / 180);
+    EXPECT_LT(std::sqrt(CGAL::to_double(CGAL::squared_distance(g.point, K::Point_3(0, 0, apex_z)))), 0.02);
+  }
+}
+
 // Every B-rep surface of a shipped part fitted as one cell: planes along the axes, fillets
 // of the part's radius.
 struct Brep_fits

@@ -45,6 +45,11 @@ namespace Surface_mesh_patch_layout {
 
 namespace internal {
 
+// Radians: a fit's normals agree with the vertex normals as closely as the closest fit's
+// where their RMS angles differ by at most 10 % and this (a degree), as its distances do
+// within 10 % and a hundredth of an edge length.
+constexpr double normal_agreement = M_PI / 180;
+
 // The curvature radius across a blend, to start the search of its ball radius: the
 // dihedral angle over the distance of the face centroids, on the edges inside the cell,
 // its 80th percentile (the directions across the blend, where it is largest).
@@ -76,7 +81,12 @@ angle with, its apex the point nearest to all tangent planes); a blend also with
 (from the circle of its balls' centres). The surface reported is the one of fewest
 parameters (plane, sphere, cylinder, cone, torus) whose RMS distance to the vertices is
 within 1.1 times the best fit's (plus a hundredth of the mean edge length), so that a
-fit with more freedom is taken only where it fits clearly better; it is FREE_FORM when
+fit with more freedom is taken only where it fits clearly better, and whose normals at
+the vertices agree with the vertex normals (RMS angle) within 1.1 times the closest of
+those fits' (plus a degree): the vertices of a cylinder or a cone meshed as one strip of
+triangles between its rims, as CAD systems export them, lie on two coaxial circles,
+which a sphere passes through too, but the faces between them turn as the cylinder's or
+the cone's do. It is FREE_FORM when
 even the best fit is farther than `fitting_tolerance`. The vertices weigh a third of the
 area of their faces in the cell. A face patch may reach into the blends beside it, and
 the vertices that `split_along_patch_layout()` puts on the mesh's faces lie on their
@@ -406,11 +416,17 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
         if(f.valid) best = (std::min)(best, quality(f));
       return best;
     };
-    // the first that fits within 1.1 times the best RMS, or a hundredth of an edge length
+    // the first that fits within 1.1 times the best RMS, or a hundredth of an edge length,
+    // and whose normals agree with the vertex normals within 1.1 times the closest of
+    // those, or a degree
     auto choose = [&](double best) {
       if(!(best <= tolerance)) return -1;
+      auto close = [&](const Primitive_fit& f) { return f.valid && quality(f) <= 1.1 * best + 0.01 * h; };
+      double best_normal = std::numeric_limits<double>::infinity();
+      for(const Primitive_fit& f : fits)
+        if(close(f)) best_normal = (std::min)(best_normal, f.normal_rms);
       for(int k = 0; k < 5; ++k)
-        if(fits[k].valid && quality(fits[k]) <= 1.1 * best + 0.01 * h) return k;
+        if(close(fits[k]) && fits[k].normal_rms <= 1.1 * best_normal + normal_agreement) return k;
       return -1;
     };
     // in turn, until one fits within a hundredth of an edge length: none after it can be
@@ -441,8 +457,10 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
           if(settled) break;
         }
         measure_with_inliers(s, fits[k], band);
+        measure_normals(s, fits[k]);
       }
-      if(fits[k].valid && quality(fits[k]) <= 0.01 * h && choose(best_rms()) == k) break;
+      if(fits[k].valid && quality(fits[k]) <= 0.01 * h && fits[k].normal_rms <= normal_agreement && choose(best_rms()) == k)
+        break;
     }
     const int simple = choose(best_rms());
     const bool round = simple == 1 || simple == 2; // a sphere or a cylinder
@@ -471,6 +489,7 @@ fit_cell_geometry(const TriangleMesh& tm, FacePatchMap face_patch, FaceTypeMap f
       {
         fits[4] = fit_torus(few, spine_of(spine_few, signed_blend), signed_blend);
         measure_on(s, fits[4]);
+        measure_normals(s, fits[4]);
       }
     }
     else if(spine_samples)

@@ -55,6 +55,9 @@ struct Primitive_fit
   // of the samples within the inlier band (see inlier_band()): their RMS distance, and the
   // share of the weight of those outside it
   double inlier_rms = std::numeric_limits<double>::infinity(), outlier_share = 1;
+  // the RMS angle (radians) between the vertex normals and the surface's normals there
+  // (see measure_normals())
+  double normal_rms = std::numeric_limits<double>::infinity();
 };
 
 inline Vec3 weighted_mean(const std::vector<Vec3>& p, const std::vector<double>& w)
@@ -496,6 +499,45 @@ inline double distance_to(const Primitive_fit& f, const Vec3& p)
     case Fitted_kind::SPHERE: return sphere_distance(f, p);
     default: return torus_distance(f, p);
   }
+}
+
+// The unit normal of the fitted surface at (or, off it, nearest to) `p`, up to its sign.
+inline Vec3 normal_at(const Primitive_fit& f, const Vec3& p)
+{
+  const Vec3 v = p - f.point;
+  switch(f.kind)
+  {
+    case Fitted_kind::PLANE: return f.axis;
+    case Fitted_kind::SPHERE: return normalized(v);
+    case Fitted_kind::CYLINDER: return normalized(tangential(v, f.axis));
+    case Fitted_kind::CONE:
+    {
+      // across the generatrix, in the plane of the axis and p
+      const Vec3 out = normalized(tangential(v, f.axis));
+      return out * f.cos_half_angle - f.axis * f.sin_half_angle;
+    }
+    default: return normalized(v - normalized(tangential(v, f.axis)) * f.radius); // from the tube's centre
+  }
+}
+
+// The RMS angle between the vertex normals of `s` and the normals of fit `f` at the
+// vertices, weighted as the vertices. Positions alone can leave a fit open: the vertices
+// of a cylinder or a cone meshed as one strip of triangles between its two rims lie on
+// two coaxial circles, which a sphere passes through too; the normals of the faces
+// between them tell the surfaces apart.
+inline void measure_normals(const Surface_samples& s, Primitive_fit& f)
+{
+  if(!f.valid || s.point_normal.size() != s.point.size()) return;
+  double sum = 0, total = 0;
+  for(std::size_t i = 0; i < s.point.size(); ++i)
+  {
+    const double c = std::abs(dot(s.point_normal[i], normal_at(f, s.point[i])));
+    if(!std::isfinite(c)) continue; // a sample with no finite normal does not count
+    const double a = std::acos((std::min)(1., c));
+    sum += s.point_weight[i] * a * a;
+    total += s.point_weight[i];
+  }
+  f.normal_rms = total > 0 ? std::sqrt(sum / total) : 0;
 }
 
 // Torus: Gauss-Newton steps on the geometric distances of the vertices (7 parameters:
